@@ -196,20 +196,25 @@ def chart_scaling(rows, out_dir):
 def chart_sound(osc, radius, out_dir):
     fig, (a, b, c) = plt.subplots(1, 3, figsize=(13, 3.8))
     if osc:
+        # One series per interpolation: the tone at 2011.7 Hz without glide (the others are in the table);
+        # a point per table length, so the chart shows error against cost for each choice.
+        modes = list(dict.fromkeys(r["interpolation"] for r in osc))
         tones = list(dict.fromkeys((r["frequency_hz"], r["damping_per_s"], r["glide"]) for r in osc))
-        for f, d, g in tones:
-            sel = [r for r in osc if (r["frequency_hz"], r["damping_per_s"], r["glide"]) == (f, d, g)]
+        pick = tones[1 if len(tones) > 1 else 0]
+        for mode, m in zip(modes, ("s", "o", "^", "D")):
+            sel = [r for r in osc if r["interpolation"] == mode and
+                   (r["frequency_hz"], r["damping_per_s"], r["glide"]) == pick]
+            sel.sort(key=lambda r: num(r["table_length"]))
             xs = [num(r["ns_per_voice_sample"]) for r in sel]
             ys = [num(r["error_db"]) for r in sel]
-            a.plot(xs, ys, marker="o", ms=4, ls="", label=f"{float(f):g} Hz, d={float(d):g}/s, glide {float(g):g}")
-            if (f, d, g) == tones[1 if len(tones) > 1 else 0]:
-                for r, x, y in zip(sel, xs, ys):
-                    a.annotate("L=" + r["table_length"], (x, y), fontsize=6, xytext=(3, 2), textcoords="offset points")
+            a.plot(xs, ys, marker=m, ms=4, lw=0.6, label=mode)
+            for r, x, y in zip(sel, xs, ys):
+                a.annotate(r["table_length"], (x, y), fontsize=5, xytext=(3, 2), textcoords="offset points")
         a.set_xlabel("cost [ns per voice-sample, 1024 voices]")
         a.set_ylabel("error against the exact damped sinusoid [dB]")
-        a.set_title("Wave-table voice (linear interpolation; L = table length)")
+        a.set_title(f"Wave-table voice, {float(pick[0]):g} Hz (labels: table length)")
         a.grid(True, alpha=0.25)
-        a.legend(fontsize=6)
+        a.legend(fontsize=7, title="interpolation", title_fontsize=7)
     if radius:
         for rule, m in (("volume", "o"), ("farthest_exact", "s"), ("farthest_approx", "^")):
             sel = [r for r in radius if r["rule"] == rule]

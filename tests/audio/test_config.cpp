@@ -15,13 +15,14 @@ TEST_CASE("audio.config: defaults when the section is absent") {
     CHECK(c.voices == 1024);
     CHECK(c.latency == doctest::Approx(0.010));
     CHECK(c.limiter.enabled);
+    CHECK(c.interpolation == Interpolation::Linear);
     scene.finish();
 }
 
 TEST_CASE("audio.config: fields are read, nested limiter and pops") {
     ConfigReader scene = ConfigReader::fromString(R"({"audio": {"output": "openal", "voices": 300,
         "sampleRate": 44100, "bufferFrames": 512, "latency": 0.02, "hrtf": true, "record": "out/run.wav",
-        "limiter": {"threshold": 0.4, "release": 0.1}, "pops": [{"file": "pops/a.wav", "frequency": 900}]}})",
+        "interpolation": "cubic", "limiter": {"threshold": 0.4, "release": 0.1}, "pops": [{"file": "pops/a.wav", "frequency": 900}]}})",
                                                   "scene.json");
     const AudioConfig c = readAudioConfig(scene);
     CHECK(c.output == OutputKind::OpenAl);
@@ -31,6 +32,7 @@ TEST_CASE("audio.config: fields are read, nested limiter and pops") {
     CHECK(c.latency == doctest::Approx(0.02));
     CHECK(c.hrtf);
     CHECK(c.recordPath == "out/run.wav");
+    CHECK(c.interpolation == Interpolation::Cubic);
     CHECK(c.limiter.threshold == doctest::Approx(0.4f));
     REQUIRE(c.popFiles.size() == 1);
     CHECK(c.popFiles[0].path == "pops/a.wav");
@@ -44,6 +46,7 @@ TEST_CASE("audio.config: errors name the file and field") {
     };
     CHECK_THROWS_WITH_AS(read(R"({"audio": {"output": "alsa"}})"), doctest::Contains("sdl"), ConfigError);
     CHECK_THROWS_WITH_AS(read(R"({"audio": {"voices": 0}})"), doctest::Contains("voices"), ConfigError);
+    CHECK_THROWS_WITH_AS(read(R"({"audio": {"interpolation": "sinc"}})"), doctest::Contains("cubic"), ConfigError);
     CHECK_THROWS_WITH_AS(read(R"({"audio": {"voises": 10}})"), doctest::Contains("voises"), ConfigError);
     CHECK_THROWS_WITH_AS(read(R"({"audio": {"limiter": {"threshold": 0.99, "ceiling": 0.9}}})"),
                          doctest::Contains("ceiling"), ConfigError);

@@ -1,6 +1,7 @@
 // Mixer: pitch, decay, glide, clicks, pool, limiter, panning (rendered offline into buffers).
 #include <doctest/doctest.h>
 
+#include <numbers>
 #include <random>
 
 #include "AudioTestUtil.h"
@@ -18,16 +19,71 @@ std::vector<float> renderOne(const VoiceEvent& e, double seconds, AudioConfig c 
 }
 }  // namespace
 
-TEST_CASE("audio.mixer: pitch within 0.5 % from 100 Hz to 16 kHz") {
-    const AudioConfig c = testConfig();
-    for (float f : {100.0f, 220.0f, 1000.0f, 3300.0f, 8000.0f, 12000.0f, 16000.0f}) {
-        const auto out = renderOne(tone(0.0, f, 0.0f, 0.3f), 0.5);
-        const auto left = channel(out, 0);
-        const double measured = zeroCrossingFrequency(left, c.sampleRate, 480, left.size());
-        CAPTURE(f);
-        CAPTURE(measured);
-        CHECK(std::abs(measured - f) / f < 0.005);
+TEST_CASE("audio.mixer: pitch within 0.5 % from 100 Hz to 16 kHz, every interpolation") {
+    for (Interpolation mode : {Interpolation::None, Interpolation::Linear, Interpolation::Cubic}) {
+        AudioConfig c = testConfig();
+        c.interpolation = mode;
+        for (float f : {100.0f, 220.0f, 1000.0f, 3300.0f, 8000.0f, 12000.0f, 16000.0f}) {
+            const auto out = renderOne(tone(0.0, f, 0.0f, 0.3f), 0.5, c);
+            const auto left = channel(out, 0);
+            const double measured = zeroCrossingFrequency(left, c.sampleRate, 480, left.size());
+            CAPTURE(interpolationName(mode));
+            CAPTURE(f);
+            CAPTURE(measured);
+            CHECK(std::abs(measured - f) / f < 0.005);
+        }
     }
+}
+
+namespace {
+// Relative RMS error [dB] of a voice reading an L-sample sine cycle against the exact sine.
+double sineErrorDb(Interpolation mode, int L, float f) {
+    AudioConfig c = testConfig();
+    c.interpolation = mode;
+    c.limiter.enabled = false;
+    auto bank = std::make_shared<WaveBank>();
+    VoiceEvent e = tone(0.0, f, 0.0f, 0.5f);
+    e.waveform = bank->add(WaveTable::sineCycle(L));
+    const auto out = renderOffline(c, bank, std::span<const VoiceEvent>(&e, 1), 0.25);
+    const double g = 0.5 * std::cos(std::numbers::pi / 4);  // amplitude x equal-power pan straight ahead
+    double ee = 0, xx = 0;
+    // renderOffline starts the event on sample 0; the raised-cosine attack is skipped.
+    for (std::size_t n = 2 * std::size_t(c.attackTime * float(c.sampleRate)); 2 * n < out.size(); ++n) {
+        const double x = g * std::sin(2 * std::numbers::pi * f * double(n) / c.sampleRate);
+        ee += (out[2 * n] - x) * (out[2 * n] - x);
+        xx += x * x;
+    }
+    return 10 * std::log10(ee / xx);
+}
+}  // namespace
+
+TEST_CASE("audio.mixer: interpolation error against the exact sine follows the analytic orders") {
+    // Table step h = 2 pi / L on a unit sine. RMS error relative to the signal, for a
+    // uniformly distributed read position:
+    //  nearest sample: phase off by U(-h/2, h/2) -> h / sqrt(12);
+    //  linear:         y'' f (1 - f) h^2 / 2     -> h^2 / (2 sqrt(30));
+    //  cubic (Catmull-Rom, Keys 1981): O(h^3), so each halving of h gains about 18 dB.
+    const double pi = std::numbers::pi;
+    // Short tables, so that every error stands well above the floor set by the rounding of
+    // the fixed-point phase increment (about -110 dB over 0.25 s).
+    for (int L : {16, 32, 64}) {
+        const double h = 2 * pi / L;
+        const double none = sineErrorDb(Interpolation::None, L, 2011.7f);
+        const double linear = sineErrorDb(Interpolation::Linear, L, 2011.7f);
+        const double cubic = sineErrorDb(Interpolation::Cubic, L, 2011.7f);
+        CAPTURE(L);
+        CAPTURE(none);
+        CAPTURE(linear);
+        CAPTURE(cubic);
+        CHECK(std::abs(none - 20 * std::log10(h / std::sqrt(12.0))) < 1.5);
+        CHECK(std::abs(linear - 20 * std::log10(h * h / (2 * std::sqrt(30.0)))) < 1.5);
+        CHECK(cubic < linear - 12);
+    }
+    const double c16 = sineErrorDb(Interpolation::Cubic, 16, 2011.7f), c32 = sineErrorDb(Interpolation::Cubic, 32, 2011.7f);
+    CAPTURE(c16);
+    CAPTURE(c32);
+    CHECK(c16 - c32 > 15);  // third order: 20 log10(8) = 18 dB per halving of h
+    CHECK(c16 - c32 < 21);
 }
 
 TEST_CASE("audio.mixer: the phase never drifts (fixed-point position) over 10 s at 16 kHz") {

@@ -19,6 +19,12 @@ namespace mn::audio {
 namespace {
 constexpr int kOneShotFractionBits = 12;  // one-shot position: 20 integer bits (2^20 samples) + 12 fraction
 
+constexpr std::size_t kRecordPadding = 4;  // floats after the last record: a lane reads 16 bytes
+
+constexpr int recordSize(Interpolation mode) {
+    return mode == Interpolation::None ? 1 : mode == Interpolation::Linear ? 2 : 4;
+}
+
 bool heapLess(const auto& a, const auto& b) {  // min-heap on (start, seq)
     return a.start != b.start ? a.start > b.start : a.seq > b.seq;
 }
@@ -34,15 +40,37 @@ Mixer::Mixer(const AudioConfig& config, std::shared_ptr<const WaveBank> bank)
             throw std::invalid_argument("Mixer: waveform '" + t.name() +
                                         "' must be shorter than 2^20 samples (a loop: a power of two)");
     }
-    // Each table as (value, slope) pairs: one 8-byte read per sample for linear interpolation.
-    pairs_.resize(bank_->size());
+    // Each table as one record per sample (Mixer.h), for the configured interpolation.
+    records_.resize(bank_->size());
+    const int stride = recordSize(config_.interpolation);
     for (std::size_t w = 0; w < bank_->size(); ++w) {
         const WaveTable& t = (*bank_)[w];
-        std::vector<float>& p = pairs_[w];
-        p.resize(2 * (std::size_t(t.length()) + 1));
-        for (std::uint32_t i = 0; i <= t.length(); ++i) {
-            p[2 * i] = t.data()[i];
-            p[2 * i + 1] = t.data()[i + 1] - t.data()[i];  // guards: data[L + 1] exists
+        const float* y = t.data();  // y[0, L + 2): guards y[L], y[L + 1] (WaveTable.h)
+        const std::uint32_t L = t.length();
+        std::vector<float>& r = records_[w];
+        r.assign(std::size_t(stride) * (std::size_t(L) + 1) + kRecordPadding, 0.0f);
+        for (std::uint32_t i = 0; i <= L; ++i) {
+            float* q = r.data() + std::size_t(stride) * i;
+            switch (config_.interpolation) {
+                case Interpolation::None: q[0] = y[i]; break;
+                case Interpolation::Linear:
+                    q[0] = y[i];
+                    q[1] = y[i + 1] - y[i];
+                    break;
+                case Interpolation::Cubic: {
+                    if (!t.looped() && i == L) break;  // past a one-shot's end: silence
+                    // Catmull-Rom through y[i-1..i+2] (Keys 1981, a = -1/2): before a
+                    // one-shot's start y = 0, a loop wraps (y[-1] = y[L-1]).
+                    const float ym = i > 0 ? y[i - 1] : (t.looped() ? y[L - 1] : 0.0f);
+                    const float y0 = y[i], y1 = y[i + 1];
+                    const float y2 = i + 2 <= L + 1 ? y[i + 2] : 0.0f;
+                    q[0] = y0;
+                    q[1] = 0.5f * (y1 - ym);
+                    q[2] = ym - 2.5f * y0 + 2.0f * y1 - 0.5f * y2;
+                    q[3] = 0.5f * (y2 - ym) + 1.5f * (y0 - y1);
+                    break;
+                }
+            }
         }
     }
     capacity_ = config_.voices + std::max(8, config_.voices / 4);  // sounding voices + fade slots
@@ -57,6 +85,8 @@ Mixer::Mixer(const AudioConfig& config, std::shared_ptr<const WaveBank> bank)
     mono_.resize(kBlock + kLanes);
     stealHeap_.reserve(n + 1);
     bus_.resize(2 * kBlock);
+    busL_.resize(kBlock);
+    busR_.resize(kBlock);
 
     // Raised-cosine attack and fade (PHYSICS.md: 0.5 to 2 ms attack).
     const int attack = int(std::lround(double(config_.attackTime) * config_.sampleRate));
@@ -205,7 +235,7 @@ void Mixer::startVoice(const VoiceEvent& e, int frameOffset, const Listener& lis
     gainL_[i] = gl; gainR_[i] = gr; nextL_[i] = gl; nextR_[i] = gr;
     limit_[i] = table.length();
     tableLength_[i] = table.length();
-    table_[i] = pairs_[e.waveform].data();
+    table_[i] = records_[e.waveform].data();
     gateIdx_[i] = 0;
     gateStop_[i] = attackEnd_;
     offset_[i] = frameOffset;
@@ -237,11 +267,71 @@ void Mixer::startDue(std::int64_t blockEnd, const Listener& listener) {
     }
 }
 
-// One voice over [offset, frames) of the block, added into the stereo bus.
-// Cloned for x86-64-v3 (AVX2 + FMA; runtime dispatch through an ifunc); the default
-// clone stays portable. Not under sanitizers: their runtime is not up yet when the
-// dynamic loader runs an ifunc resolver.
-MN_AUDIO_CLONES void Mixer::renderVoice(int v, int frames, float* bus, bool ramp) {
+namespace {
+using U8 = std::uint32_t __attribute__((vector_size(32)));
+using I8 = std::int32_t __attribute__((vector_size(32)));
+using F8 = float __attribute__((vector_size(32)));
+using F4 = float __attribute__((vector_size(16)));
+
+// 8 lanes of the table at record indices idx (and fraction frac in [0, 1)), by the mode.
+// The gather is the only scalar part: one 4/8/16-byte record read per lane.
+template <Interpolation I>
+[[gnu::always_inline]] inline F8 sampleLanes(const float* __restrict t, U8 idx, F8 frac) {
+    if constexpr (I == Interpolation::None) {
+        F8 v;
+        for (int k = 0; k < 8; ++k) v[k] = t[idx[k]];
+        return v;
+    } else if constexpr (I == Interpolation::Linear) {
+        // (value, slope) pairs: a 16-byte read per lane (the pair and the next one, which
+        // is not used; records_ has padding after the last), transposed like the cubic's.
+        F4 q[8];
+        for (int k = 0; k < 8; ++k) std::memcpy(&q[k], t + 2 * idx[k], 16);
+        const F8 t0 = __builtin_shufflevector(q[0], q[4], 0, 1, 2, 3, 4, 5, 6, 7);
+        const F8 t1 = __builtin_shufflevector(q[1], q[5], 0, 1, 2, 3, 4, 5, 6, 7);
+        const F8 t2 = __builtin_shufflevector(q[2], q[6], 0, 1, 2, 3, 4, 5, 6, 7);
+        const F8 t3 = __builtin_shufflevector(q[3], q[7], 0, 1, 2, 3, 4, 5, 6, 7);
+        const F8 u0 = __builtin_shufflevector(t0, t1, 0, 8, 1, 9, 4, 12, 5, 13);
+        const F8 u2 = __builtin_shufflevector(t2, t3, 0, 8, 1, 9, 4, 12, 5, 13);
+        const F8 a = __builtin_shufflevector(u0, u2, 0, 1, 8, 9, 4, 5, 12, 13);
+        const F8 b = __builtin_shufflevector(u0, u2, 2, 3, 10, 11, 6, 7, 14, 15);
+        return a + frac * b;
+    } else {
+        // Four coefficients per lane (16 bytes), transposed 8x4 -> 4x8, then Horner.
+        F4 q[8];
+        for (int k = 0; k < 8; ++k) std::memcpy(&q[k], t + 4 * idx[k], 16);
+        const F8 t0 = __builtin_shufflevector(q[0], q[4], 0, 1, 2, 3, 4, 5, 6, 7);
+        const F8 t1 = __builtin_shufflevector(q[1], q[5], 0, 1, 2, 3, 4, 5, 6, 7);
+        const F8 t2 = __builtin_shufflevector(q[2], q[6], 0, 1, 2, 3, 4, 5, 6, 7);
+        const F8 t3 = __builtin_shufflevector(q[3], q[7], 0, 1, 2, 3, 4, 5, 6, 7);
+        const F8 u0 = __builtin_shufflevector(t0, t1, 0, 8, 1, 9, 4, 12, 5, 13);
+        const F8 u1 = __builtin_shufflevector(t0, t1, 2, 10, 3, 11, 6, 14, 7, 15);
+        const F8 u2 = __builtin_shufflevector(t2, t3, 0, 8, 1, 9, 4, 12, 5, 13);
+        const F8 u3 = __builtin_shufflevector(t2, t3, 2, 10, 3, 11, 6, 14, 7, 15);
+        const F8 c0 = __builtin_shufflevector(u0, u2, 0, 1, 8, 9, 4, 5, 12, 13);
+        const F8 c1 = __builtin_shufflevector(u0, u2, 2, 3, 10, 11, 6, 7, 14, 15);
+        const F8 c2 = __builtin_shufflevector(u1, u3, 0, 1, 8, 9, 4, 5, 12, 13);
+        const F8 c3 = __builtin_shufflevector(u1, u3, 2, 3, 10, 11, 6, 7, 14, 15);
+        return ((c3 * frac + c2) * frac + c1) * frac + c0;
+    }
+}
+
+template <Interpolation I>
+[[gnu::always_inline]] inline float sampleOne(const float* __restrict t, std::uint32_t idx, float frac) {
+    if constexpr (I == Interpolation::None) {
+        return t[idx];
+    } else if constexpr (I == Interpolation::Linear) {
+        return t[2 * idx] + frac * t[2 * idx + 1];
+    } else {
+        const float* c = t + 4 * idx;
+        return ((c[3] * frac + c[2]) * frac + c[1]) * frac + c[0];
+    }
+}
+}  // namespace
+
+// One voice over [offset, frames) of the block, added into the planar buses.
+template <Interpolation I>
+[[gnu::always_inline]] inline void Mixer::renderVoice(int v, int frames, float* __restrict busL,
+                                                      float* __restrict busR, bool ramp) {
     const auto vi = std::size_t(v);
     const int begin = offset_[vi];
     offset_[vi] = 0;
@@ -249,6 +339,8 @@ MN_AUDIO_CLONES void Mixer::renderVoice(int v, int frames, float* bus, bool ramp
     if (n <= 0) return;
     const float* __restrict t = table_[vi];
     const std::uint32_t shift = shift_[vi], limit = limit_[vi], fracMask = (1u << shift) - 1;
+    // Nearest sample: round the position (half a sample up; a loop wraps by itself).
+    const std::uint32_t round = I == Interpolation::None ? 1u << (shift - 1) : 0u;
     const float fracScale = fracScale_[vi];
     const std::uint32_t dinc = incGlide_[vi];
     std::uint32_t pos = pos_[vi], inc = inc_[vi];
@@ -263,12 +355,10 @@ MN_AUDIO_CLONES void Mixer::renderVoice(int v, int frames, float* bus, bool ramp
     // Sustaining and no listener move: pan and mix straight from the lanes.
     const bool direct = gateIdx_[vi] == gateStop_[vi] && !ramp;
     const float gl = gainL_[vi], gr = gainR_[vi];
-    float* __restrict out = bus + 2 * begin;
+    float* __restrict outL = busL + begin;
+    float* __restrict outR = busR + begin;
     if (chunks > 0) {
         // GCC/Clang vector extensions: 8 lanes (two SSE registers, one AVX register).
-        using U8 = std::uint32_t __attribute__((vector_size(32)));
-        using I8 = std::int32_t __attribute__((vector_size(32)));
-        using F8 = float __attribute__((vector_size(32)));
         U8 lp, ls;
         F8 le;
         float rk = 1.0f;
@@ -283,38 +373,19 @@ MN_AUDIO_CLONES void Mixer::renderVoice(int v, int frames, float* bus, bool ramp
         const U8 lsGrow = U8{} + 64 * dinc;
         const U8 lim = U8{} + limit, fm = U8{} + fracMask;
         for (int c = 0; c < chunks; ++c) {
-            U8 idx = lp >> shift;
+            U8 idx = (lp + round) >> shift;
             idx = idx < lim ? idx : lim;
-            const F8 frac = __builtin_convertvector(I8(lp & fm), F8) * fracScale;
-            // The gather, the only scalar part: one 8-byte (value, slope) read per lane,
-            // then de-interleaved.
-            using Q4 = std::uint64_t __attribute__((vector_size(32)));
-            Q4 p0, p1;
-            for (int k = 0; k < 4; ++k) {
-                std::uint64_t q0, q1;
-                std::memcpy(&q0, t + 2 * idx[k], 8);
-                std::memcpy(&q1, t + 2 * idx[k + 4], 8);
-                p0[k] = q0;
-                p1[k] = q1;
-            }
-            F8 f0, f1;
-            std::memcpy(&f0, &p0, sizeof(f0));
-            std::memcpy(&f1, &p1, sizeof(f1));
-            const F8 a = __builtin_shufflevector(f0, f1, 0, 2, 4, 6, 8, 10, 12, 14);
-            const F8 b = __builtin_shufflevector(f0, f1, 1, 3, 5, 7, 9, 11, 13, 15);
-            const F8 v = (a + frac * b) * le;
+            F8 frac{};
+            if constexpr (I != Interpolation::None) frac = __builtin_convertvector(I8(lp & fm), F8) * fracScale;
+            const F8 v = sampleLanes<I>(t, idx, frac) * le;
             if (direct) {
-                const F8 l = v * gl, r = v * gr;
-                const F8 lo = __builtin_shufflevector(l, r, 0, 8, 1, 9, 2, 10, 3, 11);
-                const F8 hi = __builtin_shufflevector(l, r, 4, 12, 5, 13, 6, 14, 7, 15);
-                F8 o0, o1;
-                float* oc = out + 2 * c * kLanes;
-                std::memcpy(&o0, oc, sizeof(o0));
-                std::memcpy(&o1, oc + kLanes, sizeof(o1));
-                o0 += lo;
-                o1 += hi;
-                std::memcpy(oc, &o0, sizeof(o0));
-                std::memcpy(oc + kLanes, &o1, sizeof(o1));
+                F8 l, rr;
+                std::memcpy(&l, outL + c * kLanes, sizeof(l));
+                std::memcpy(&rr, outR + c * kLanes, sizeof(rr));
+                l += v * gl;
+                rr += v * gr;
+                std::memcpy(outL + c * kLanes, &l, sizeof(l));
+                std::memcpy(outR + c * kLanes, &rr, sizeof(rr));
             } else {
                 std::memcpy(m + c * kLanes, &v, sizeof(v));
             }
@@ -327,10 +398,10 @@ MN_AUDIO_CLONES void Mixer::renderVoice(int v, int frames, float* bus, bool ramp
         env = le[0];
     }
     for (int i = chunks * kLanes; i < n; ++i) {  // tail
-        std::uint32_t idx = pos >> shift;
+        std::uint32_t idx = (pos + round) >> shift;
         idx = idx < limit ? idx : limit;
         const float frac = float(std::int32_t(pos & fracMask)) * fracScale;
-        m[i] = (t[2 * idx] + frac * t[2 * idx + 1]) * env;
+        m[i] = sampleOne<I>(t, idx, frac) * env;
         pos += inc;
         inc += dinc;
         env *= r;
@@ -346,21 +417,31 @@ MN_AUDIO_CLONES void Mixer::renderVoice(int v, int frames, float* bus, bool ramp
     inc_[vi] = inc;
     env_[vi] = env;
 
-    // Pan + distance gain, += into the bus (the direct path did the chunks already).
+    // Pan + distance gain, += into the buses (the direct path did the chunks already).
     if (!ramp) {
         for (int i = direct ? chunks * kLanes : 0; i < n; ++i) {
-            out[2 * i] += m[i] * gl;
-            out[2 * i + 1] += m[i] * gr;
+            outL[i] += m[i] * gl;
+            outR[i] += m[i] * gr;
         }
     } else {
         const float dl = (nextL_[vi] - gl) / float(n), dr = (nextR_[vi] - gr) / float(n);
         for (int i = 0; i < n; ++i) {
-            out[2 * i] += m[i] * (gl + dl * float(i + 1));
-            out[2 * i + 1] += m[i] * (gr + dr * float(i + 1));
+            outL[i] += m[i] * (gl + dl * float(i + 1));
+            outR[i] += m[i] * (gr + dr * float(i + 1));
         }
         gainL_[vi] = nextL_[vi];
         gainR_[vi] = nextR_[vi];
     }
+}
+
+// Every voice over one block. Cloned for x86-64-v3 (AVX2 + FMA; runtime dispatch through an
+// ifunc); the default clone stays portable. Not under sanitizers: their runtime is not up
+// yet when the dynamic loader runs an ifunc resolver.
+template <Interpolation I>
+MN_AUDIO_CLONES void Mixer::renderVoices(int frames, bool moved, int before) {
+    float* busL = busL_.data();
+    float* busR = busR_.data();
+    for (int v = 0; v < count_; ++v) renderVoice<I>(v, frames, busL, busR, moved && v < before);
 }
 
 void Mixer::retire() {
@@ -399,14 +480,22 @@ void Mixer::render(float* out, int frames, const Listener& listener) {
         startDue(position_ + n, listener);
         listener_ = listener;
         listenerSet_ = true;
+        std::fill(busL_.begin(), busL_.begin() + n, 0.0f);
+        std::fill(busR_.begin(), busR_.begin() + n, 0.0f);
+        switch (config_.interpolation) {
+            case Interpolation::None: renderVoices<Interpolation::None>(n, moved, before); break;
+            case Interpolation::Linear: renderVoices<Interpolation::Linear>(n, moved, before); break;
+            case Interpolation::Cubic: renderVoices<Interpolation::Cubic>(n, moved, before); break;
+        }
         float* bus = bus_.data();
-        std::fill(bus, bus + 2 * n, 0.0f);
-        for (int v = 0; v < count_; ++v) renderVoice(v, n, bus, moved && v < before);
+        const float master = config_.masterGain;
+        for (int i = 0; i < n; ++i) {
+            bus[2 * i] = busL_[std::size_t(i)] * master;
+            bus[2 * i + 1] = busR_[std::size_t(i)] * master;
+        }
         retire();
         stats_.active = std::uint32_t(count_);
         stats_.peakActive = std::max(stats_.peakActive, stats_.active);
-        const float master = config_.masterGain;
-        for (int i = 0; i < 2 * n; ++i) bus[i] *= master;
         limiter_.process(bus, n);
         std::memcpy(out + 2 * done, bus, sizeof(float) * std::size_t(2 * n));
         position_ += n;

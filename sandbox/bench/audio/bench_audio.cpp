@@ -2,7 +2,7 @@
 // buffer period, push-to-first-sample latency through the SDL callback, offline
 // rendering speed. Prints figures and writes CSV (default out/bench/audio.csv).
 //
-//   bench_audio [--csv PATH] [--seconds S] [--quick]
+//   bench_audio [--csv PATH] [--seconds S] [--quick] [--interpolation none|linear|cubic]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -61,8 +61,9 @@ struct MixResult {
 };
 
 // N sounding voices rendered through AudioStream::render (the callback's code path).
-MixResult measureMix(int voices, double audioSeconds, int bufferFrames) {
+MixResult measureMix(int voices, double audioSeconds, int bufferFrames, Interpolation mode) {
     AudioConfig c;
+    c.interpolation = mode;
     c.output = OutputKind::None;
     c.voices = voices;
     c.bufferFrames = bufferFrames;
@@ -99,12 +100,22 @@ int main(int argc, char** argv) {
     std::string csv = "out/bench/audio.csv";
     double seconds = 2.0;
     bool quick = false;
+    Interpolation mode = Interpolation::Linear;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--csv") && i + 1 < argc) csv = argv[++i];
         else if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc) seconds = std::atof(argv[++i]);
         else if (!std::strcmp(argv[i], "--quick")) quick = true;
-        else {
-            std::fprintf(stderr, "usage: bench_audio [--csv PATH] [--seconds S] [--quick]\n");
+        else if (!std::strcmp(argv[i], "--interpolation") && i + 1 < argc) {
+            const std::string m = argv[++i];
+            if (m == "none") mode = Interpolation::None;
+            else if (m == "linear") mode = Interpolation::Linear;
+            else if (m == "cubic") mode = Interpolation::Cubic;
+            else {
+                std::fprintf(stderr, "bench_audio: --interpolation must be none, linear or cubic, not '%s'\n", m.c_str());
+                return 2;
+            }
+        } else {
+            std::fprintf(stderr, "usage: bench_audio [--csv PATH] [--seconds S] [--quick] [--interpolation none|linear|cubic]\n");
             return 2;
         }
     }
@@ -113,12 +124,13 @@ int main(int argc, char** argv) {
     const int bufferFrames = 256;
     const double period = bufferFrames / 48000.0;
 
-    std::printf("== mixing (one thread, CPU time, 48 kHz stereo, %d-frame buffers, tones with glide)\n", bufferFrames);
+    std::printf("== mixing (one thread, CPU time, 48 kHz stereo, %d-frame buffers, tones with glide, %s interpolation)\n",
+                bufferFrames, interpolationName(mode));
     std::printf("%8s %12s %12s %10s %10s %14s %14s\n", "voices", "us/buf best", "us/buf mean", "share best",
                 "share mean", "voices/core", "(from mean)");
     for (int n : {256, 1024, 4096, 16384}) {
         const double audio = seconds * std::min(1.0, 4096.0 / n) + 0.25;
-        const MixResult r = measureMix(n, audio, bufferFrames);
+        const MixResult r = measureMix(n, audio, bufferFrames, mode);
         const double share = r.cpuPerBuffer / period, shareMean = r.cpuPerBufferMean / period;
         std::printf("%8d %12.1f %12.1f %9.1f%% %9.1f%% %14.0f %14.0f\n", n, r.cpuPerBuffer * 1e6,
                     r.cpuPerBufferMean * 1e6, 100 * share, 100 * shareMean, r.voicesPerCore, r.voicesPerCoreMean);

@@ -19,7 +19,7 @@ namespace mn::bench {
 
 struct SweepOptions {
     bool quick = false;                 // tiny configuration (the test suite): seconds
-    std::size_t maxParticles = 200000;  // scaling: largest particle count
+    std::size_t maxParticles = 1000000;  // scaling: largest particle count
     std::vector<std::string> scenes;    // sweep: empty = all standard cases
     std::vector<std::string> solvers;   // empty = every registered pressure solver
     bool oneThread = true;              // also time every sweep run on 1 thread

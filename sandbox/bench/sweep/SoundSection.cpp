@@ -1,7 +1,7 @@
 // Sound accuracy against cost:
 //  - the audio module's wave-table oscillator (mn::audio::Mixer reading a
-//    WaveTable::sineCycle of a given length with linear interpolation, the
-//    only interpolation the module offers) against the exactly computed damped
+//    WaveTable::sineCycle of a given length with each interpolation it offers:
+//    nearest sample, linear, 4-point cubic) against the exactly computed damped
 //    sinusoid p(t) = A sin(phi(t)) exp(-d t), dphi/dt = 2 pi f (1 + xi d t)
 //    (van den Doel 2005), error in dB against cost per voice (frequencies off
 //    any ratio of the sample rate, so the error is not aliased into a gain);
@@ -39,11 +39,13 @@ CsvTable runOscillatorAccuracy(const SweepOptions& o) {
     };
     const std::vector<Tone> tones = {{443.3f, 30.0f, 0.0f}, {2011.7f, 120.0f, 0.0f}, {8123.4f, 400.0f, 0.0f}, {2011.7f, 120.0f, 0.1f}};
     const int sr = 48000;
+    for (const Interpolation mode : {Interpolation::None, Interpolation::Linear, Interpolation::Cubic})
     for (int L : lengths) {
         auto bank = std::make_shared<WaveBank>();
         const std::uint8_t wf = bank->add(WaveTable::sineCycle(L));
         AudioConfig cfg;
         cfg.sampleRate = sr;
+        cfg.interpolation = mode;
         cfg.limiter.enabled = false;
         cfg.attackTime = 0.001f;
         cfg.cullLevel = 1e-9f;
@@ -66,11 +68,16 @@ CsvTable runOscillatorAccuracy(const SweepOptions& o) {
             std::vector<float> out(2 * Mixer::kBlock);
             const int seconds = o.quick ? 1 : 2;
             mixer.render(out.data(), Mixer::kBlock, listener);  // start them
-            const Clock::time_point t0 = Clock::now();
-            const int blocks = seconds * sr / Mixer::kBlock;
-            for (int b = 0; b < blocks; ++b) mixer.render(out.data(), Mixer::kBlock, listener);
-            const double s = std::chrono::duration<double>(Clock::now() - t0).count();
-            nsPerVoiceSample = 1e9 * s / (double(voices) * blocks * Mixer::kBlock);
+            // Batches of 8 blocks; the fastest batch is the cost (the machine is shared,
+            // and the fastest batch is the one least disturbed by other processes).
+            const int batches = seconds * sr / (8 * Mixer::kBlock);
+            double best = INFINITY;
+            for (int b = 0; b < batches; ++b) {
+                const Clock::time_point t0 = Clock::now();
+                for (int k = 0; k < 8; ++k) mixer.render(out.data(), Mixer::kBlock, listener);
+                best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
+            }
+            nsPerVoiceSample = 1e9 * best / (double(voices) * 8 * Mixer::kBlock);
         }
         // Accuracy: one voice at a time against the exact signal.
         for (const Tone& tone : tones) {
@@ -113,12 +120,12 @@ CsvTable runOscillatorAccuracy(const SweepOptions& o) {
                 ee += d * d;
             }
             const double db = 10.0 * std::log10(std::max(ee, 1e-300) / (g * g * xx));
-            t.addRow({std::string("linear"), double(L), double(tone.f), double(tone.d), double(tone.xi), db,
+            t.addRow({std::string(interpolationName(mode)), double(L), double(tone.f), double(tone.d), double(tone.xi), db,
                       nsPerVoiceSample, 1e9 / (nsPerVoiceSample * sr)});
             if (o.log) {
                 char buf[160];
-                std::snprintf(buf, sizeof buf, "  oscillator L=%-6d f=%-6g error %7.1f dB, %.2f ns/voice-sample", L,
-                              double(tone.f), db, nsPerVoiceSample);
+                std::snprintf(buf, sizeof buf, "  oscillator %-6s L=%-6d f=%-6g error %7.1f dB, %.2f ns/voice-sample",
+                              interpolationName(mode), L, double(tone.f), db, nsPerVoiceSample);
                 o.log(buf);
             }
         }

@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
     app.add_flag("--quick", options.quick, "tiny configuration (seconds; used by the tests)");
     app.add_option("--only", only, "comma-separated parts: sweep,stability,scaling,sound,knobs");
     app.add_option("--max-particles", options.maxParticles,
-                   "scaling: largest particle count (10000..1000000; default 200000)")
+                   "scaling: largest particle count (10000..1000000; default 1000000)")
         ->check(CLI::Range(std::size_t(10000), std::size_t(1000000)));
     app.add_option("--scenes", scenes, "sweep: comma-separated cases (tank,dambreak,bubble,drop)");
     app.add_option("--solvers", solvers, "comma-separated pressure solvers (default: all)");

@@ -12,6 +12,13 @@ namespace mn::audio {
 
 enum class OutputKind { None, Sdl, OpenAl, Wav };
 
+// How a voice reads its wave table between samples (docs/AUDIO.md, docs/BENCHMARKS.md
+// chart the error of each against its cost):
+//  - None: the nearest table sample (zero-order hold; cheapest, noisiest);
+//  - Linear: straight line between two samples (the default);
+//  - Cubic: 4-point Catmull-Rom (third-order Hermite) through four samples.
+enum class Interpolation { None, Linear, Cubic };
+
 struct LimiterConfig {
     bool enabled = true;
     float threshold = 0.5f;  // [-] bus level above which the gain rides down
@@ -36,6 +43,7 @@ struct AudioConfig {
     float stealFadeTime = 0.002f;   // [s] fade of a stolen voice
     float cullLevel = 1e-5f;        // [-] voices quieter than this (at the listener) end or are not started
     float referenceDistance = 1.0f; // [m] distance with gain 1 (inverse-distance clamped)
+    Interpolation interpolation = Interpolation::Linear;  // wave-table read between samples
     int eventCapacity = 16384;      // sim -> audio ring size
     int pendingCapacity = 8192;     // events waiting for their start sample
     bool hrtf = false;              // OpenAL: request HRTF
@@ -50,6 +58,7 @@ struct AudioConfig {
 };
 
 const char* outputName(OutputKind kind);
+const char* interpolationName(Interpolation mode);
 
 // Reads the "audio" key of the scene root (absent: defaults); calls finish() on it.
 AudioConfig readAudioConfig(ConfigReader& scene);

@@ -8,9 +8,12 @@
 //  - voices are a structure of arrays, dense in [0, active): swap-remove on end;
 //  - per voice the pipeline is fixed: wave-table read with a 32-bit fixed-point
 //    position (integer + fraction; a loop's cycle is exactly 2^32, so the pitch
-//    never drifts and the phase wraps by itself) -> damping
+//    never drifts and the phase wraps by itself), interpolated as the config says
+//    (nearest, linear or cubic: one contiguous 4/8/16-byte record per table
+//    sample, so a lane reads one record) -> damping
 //    envelope exp(-d t) -> raised-cosine attack / steal fade -> pan + distance
-//    gain, mixed with += into the bus. The time loop runs in 8-sample lanes
+//    gain, mixed with += into planar left/right buses (interleaved once per
+//    block, after all voices). The time loop runs in 8-sample lanes
 //    (position, envelope and glide per lane) that the compiler vectorises;
 //  - pitch glide (van den Doel 2005): the phase increment grows linearly,
 //    dphi/dt = 2 pi f0 (1 + xi d t), integrated exactly in the fixed-point
@@ -90,7 +93,10 @@ private:
     };
     void startDue(std::int64_t blockEnd, const Listener& listener);
     void startVoice(const VoiceEvent& e, int frameOffset, const Listener& listener);
-    void renderVoice(int v, int frames, float* bus, bool ramp);
+    template <Interpolation I>
+    void renderVoice(int v, int frames, float* busL, float* busR, bool ramp);
+    template <Interpolation I>
+    void renderVoices(int frames, bool moved, int before);
     void retire();
     void moveVoice(int from, int to);
     void beginRelease(int v);
@@ -116,8 +122,10 @@ private:
     std::vector<float> nextL_, nextR_;       // gains after a listener move (ramped over one block)
     std::vector<std::uint32_t> shift_, limit_;  // fraction bits; index clamp (one-shot end: guard zeros)
     std::vector<float> fracScale_;              // 2^-shift
-    std::vector<const float*> table_;        // into pairs_: (value, slope) per table sample
-    std::vector<std::vector<float>> pairs_;
+    std::vector<const float*> table_;        // into records_ of its waveform
+    // Per waveform, one record per table sample i in [0, length]: none -> y[i];
+    // linear -> (y[i], y[i+1] - y[i]); cubic -> Catmull-Rom coefficients (c0..c3).
+    std::vector<std::vector<float>> records_;
     std::vector<std::int32_t> gateIdx_, gateStop_, offset_;
     std::vector<std::uint8_t> releasing_, oneShotEnd_;
     std::vector<std::uint32_t> tableLength_;
@@ -131,7 +139,7 @@ private:
     bool stealHeapValid_ = false;
     std::vector<VoiceStart> starts_;
     std::size_t startCount_ = 0;
-    std::vector<float> mono_, bus_;
+    std::vector<float> mono_, busL_, busR_, bus_;
     Listener listener_{};
     bool listenerSet_ = false;
 };
