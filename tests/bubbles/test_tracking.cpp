@@ -1,6 +1,7 @@
 // Tracking: created, merged, split, popped; a pop only follows a creation.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -26,6 +27,9 @@ ClusterConfig config() {
 struct Scene {
     std::vector<Vec3f> air;
     float surface = 0.35f;
+    // Columns (x, z, half width) emptied of liquid above y = holeFrom: an opening in the cover.
+    std::vector<Vec3f> holes;
+    float holeFrom = 0.0f;
     mnt::Particles build() const {
         mnt::Particles p;
         for (std::size_t k = 0; k < air.size(); ++k) p.add(air[k], 1);
@@ -35,6 +39,10 @@ struct Scene {
                 for (int x = 0; x < 40; ++x) {
                     const Vec3f q{(x + 0.5f) * dx, (y + 0.5f) * dx, (z + 0.5f) * dx};
                     if (q.y >= surface) continue;
+                    bool inHole = false;
+                    for (const Vec3f& h : holes)
+                        inHole = inHole || (q.y > holeFrom && std::abs(q.x - h.x) < h.z && std::abs(q.z - h.y) < h.z);
+                    if (inHole) continue;
                     bool nearAir = false;
                     for (const Vec3f& a : air) nearAir = nearAir || lengthSquared(q - a) < 0.6f * dx * dx;
                     if (!nearAir) p.add(q, 0);
@@ -60,9 +68,16 @@ struct Run {
     BubbleTracker tracker{};
     std::vector<BubbleEvent> events;
     double time = 0;
+    bool hysteresis = false;  // give the clusterer last frame's trapped particles
+    std::vector<std::uint8_t> was;
     std::size_t frame(const Scene& s) {
         auto p = s.build();
-        BubbleSet& set = const_cast<BubbleSet&>(clusterer.cluster(jobs, {p.position, p.phase, p.velocity, {}}));
+        ClusterInput in{p.position, p.phase, p.velocity, {}};
+        if (hysteresis) {
+            tracker.trappedLastUpdate(p.id, was);
+            in.wasTrapped = was;
+        }
+        BubbleSet& set = const_cast<BubbleSet&>(clusterer.cluster(jobs, in));
         tracker.update(time, set, p.id, events);
         time += 1.0 / 60;
         return set.bubbles.size();
@@ -169,4 +184,56 @@ TEST_CASE("Tracking: a recycled entity slot is not the old particle") {
     CHECK(run.count(BubbleEventKind::Created) == 2);
     CHECK(run.count(BubbleEventKind::Popped) == 1);
     checkLifecycle(run.events);
+}
+
+TEST_CASE("Tracking: hysteresis - a bubble whose cover flickers is not popped and created again; an opening still pops it") {
+    // A bubble just under the surface; one column of the liquid above it comes and goes
+    // every frame, so its coverage flickers across minCoverage.
+    Scene s;
+    s.air = blob({0.2f, 0.27f, 0.2f}, 0.03f);
+    s.holeFrom = 0.29f;
+    // (x, z, half width): two cell columns of the eleven above the bubble.
+    const std::vector<Vec3f> hole{{0.19f, 0.21f, 0.011f}, {0.21f, 0.21f, 0.011f}};
+    auto coverage = [&](bool open) {
+        ClusterConfig c = config();
+        c.minCoverage = 0;
+        c.keepCoverage = 0;
+        Scene t = s;
+        if (open) t.holes = hole;
+        SerialJobSystem jobs;
+        BubbleClusterer cl(c);
+        auto p = t.build();
+        const BubbleSet& set = cl.cluster(jobs, {p.position, p.phase, p.velocity, {}});
+        REQUIRE(set.bubbles.size() == 1);
+        return set.bubbles[0].coverage;
+    };
+    const float closed = coverage(false), open = coverage(true);
+    CAPTURE(closed);
+    CAPTURE(open);
+    const ClusterConfig def = config();
+    REQUIRE(closed >= def.minCoverage);                             // a bubble when covered
+    REQUIRE(open < def.minCoverage);                                // not a new bubble with the hole
+    REQUIRE(open >= def.keepCoverage);                              // but an old one stays one
+    for (bool hysteresis : {false, true}) {
+        Run run;
+        run.hysteresis = hysteresis;
+        for (int f = 0; f < 12; ++f) {
+            s.holes.clear();
+            if (f % 2 == 1) s.holes = hole;
+            run.frame(s);
+        }
+        CAPTURE(hysteresis);
+        if (hysteresis) {
+            CHECK(run.count(BubbleEventKind::Created) == 1);
+            CHECK(run.count(BubbleEventKind::Popped) == 0);
+            // Opened wide above the whole bubble: it pops, hysteresis or not.
+            s.holes = {Vec3f{0.2f, 0.2f, 0.06f}};
+            run.frame(s);
+            CHECK(run.count(BubbleEventKind::Popped) == 1);
+        } else {
+            CHECK(run.count(BubbleEventKind::Created) == 6);  // without: every covered frame a new bubble
+            CHECK(run.count(BubbleEventKind::Popped) >= 5);
+        }
+        checkLifecycle(run.events);
+    }
 }

@@ -30,6 +30,9 @@ BubbleClusterer::BubbleClusterer(const ClusterConfig& c) : config_(c) {
     if (!(c.airParticleVolume > 0)) bad("airParticleVolume", "must be > 0");
     if (!(c.minCoverage >= 0 && c.minCoverage <= 1)) bad("minCoverage", "must be in [0, 1]");
     if (!(c.minEnclosure >= 0 && c.minEnclosure <= 1)) bad("minEnclosure", "must be in [0, 1]");
+    if (!(c.keepCoverage >= 0 && c.keepCoverage <= c.minCoverage)) bad("keepCoverage", "must be in [0, minCoverage]");
+    if (!(c.keepEnclosure >= 0 && c.keepEnclosure <= c.minEnclosure))
+        bad("keepEnclosure", "must be in [0, minEnclosure]");
     if (c.minParticles < 1) bad("minParticles", "must be >= 1");
     if (c.upAxis < 0 || c.upAxis > 2) bad("upAxis", "must be 0, 1 or 2");
     if (c.exactDiameterLimit < 2) bad("exactDiameterLimit", "must be >= 2");
@@ -42,6 +45,8 @@ const BubbleSet& BubbleClusterer::cluster(JobSystem& jobs, const ClusterInput& i
         throw std::invalid_argument("BubbleClusterer: velocities and positions differ in size");
     if (config_.criterion == TrappedCriterion::Pressure && in.pressures.size() != n)
         throw std::invalid_argument("BubbleClusterer: the pressure criterion needs one pressure per particle");
+    if (!in.wasTrapped.empty() && in.wasTrapped.size() != n)
+        throw std::invalid_argument("BubbleClusterer: wasTrapped and positions differ in size");
     velocities_ = in.velocities;
     phases_ = in.phases;
     grid_.build(jobs, in.positions, config_.cellSize);
@@ -158,7 +163,7 @@ void BubbleClusterer::measure(JobSystem& jobs, const ClusterInput& in) {
     const std::int64_t stride[3] = {1, dims.x, std::int64_t(dims.x) * dims.y};
     // Per component: particles, cells, boundary faces, closed faces, column tops, covered tops.
     struct CompStats {
-        std::uint32_t particles = 0, cells = 0, faces = 0, closed = 0, tops = 0, covered = 0;
+        std::uint32_t particles = 0, cells = 0, faces = 0, closed = 0, tops = 0, covered = 0, held = 0;
     };
     std::vector<CompStats> cs(comps);
     for (std::size_t s = 0; s < na; ++s) {
@@ -166,6 +171,8 @@ void BubbleClusterer::measure(JobSystem& jobs, const ClusterInput& in) {
         const std::uint32_t c = airCells_[s];
         st.particles += airCount_[s];
         ++st.cells;
+        if (!in.wasTrapped.empty())
+            for (std::uint32_t i : grid_.cellPoints(c)) st.held += in.phases[i] == 1 && in.wasTrapped[i];
         for (int a = 0; a < 3; ++a)
             for (int sign = -1; sign <= 1; sign += 2) {
                 const std::uint32_t nb = std::uint32_t(std::int64_t(c) + sign * stride[a]);
@@ -186,7 +193,11 @@ void BubbleClusterer::measure(JobSystem& jobs, const ClusterInput& in) {
         const float enclosure = st.faces ? float(st.closed) / float(st.faces) : 1.0f;
         bool trapped = st.particles >= std::uint32_t(config_.minParticles);
         if (config_.criterion == TrappedCriterion::Enclosed)
-            trapped = trapped && coverage >= config_.minCoverage && enclosure >= config_.minEnclosure;
+        {
+            const bool held = st.held > 0;  // was a bubble last frame: the lower thresholds (hysteresis)
+            trapped = trapped && coverage >= (held ? config_.keepCoverage : config_.minCoverage) &&
+                      enclosure >= (held ? config_.keepEnclosure : config_.minEnclosure);
+        }
         if (!trapped) continue;
         compBubble_[k] = std::uint32_t(set_.bubbles.size());
         Bubble b;

@@ -12,10 +12,17 @@ BubblePipeline::BubblePipeline(const BubblesConfig& c)
       acoustics_(c.acoustics),
       ring_(c.ringCapacity) {}
 
-void BubblePipeline::cluster(JobSystem& jobs, const ClusterInput& input) {
+void BubblePipeline::cluster(JobSystem& jobs, const ClusterInput& input, std::span<const Entity> ids) {
     events_.clear();  // a new frame
     emitted_ = 0;
-    clusterer_.cluster(jobs, input);
+    if (ids.empty() || !input.wasTrapped.empty()) {
+        clusterer_.cluster(jobs, input);
+        return;
+    }
+    tracker_.trappedLastUpdate(ids, wasTrapped_);
+    ClusterInput in = input;
+    in.wasTrapped = wasTrapped_;
+    clusterer_.cluster(jobs, in);
 }
 
 void BubblePipeline::track(double time, std::span<const Entity> ids) {
@@ -46,7 +53,7 @@ void BubblePipeline::emit() {
 
 void BubblePipeline::runFrame(JobSystem& jobs, double time, double dt, const ClusterInput& input,
                               std::span<const Entity> ids) {
-    cluster(jobs, input);
+    cluster(jobs, input, ids);
     track(time, ids);
     subgrid(jobs, time, dt, input.positions, ids);
     emit();

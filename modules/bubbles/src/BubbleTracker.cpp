@@ -46,6 +46,15 @@ BubbleEvent BubbleTracker::makeEvent(double time, BubbleEventKind kind, const Bu
     return e;
 }
 
+void BubbleTracker::trappedLastUpdate(std::span<const Entity> ids, std::vector<std::uint8_t>& out) const {
+    out.assign(ids.size(), 0);
+    if (stamp_ == 0) return;
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+        const Entity e = ids[i];
+        out[i] = e.index < marks_.size() && marks_[e.index].stamp == stamp_ && marks_[e.index].generation == e.generation;
+    }
+}
+
 void BubbleTracker::update(double time, BubbleSet& set, std::span<const Entity> ids,
                            std::vector<BubbleEvent>& events) {
     if (ids.size() != set.particleBubble.size())

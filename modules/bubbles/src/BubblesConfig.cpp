@@ -1,5 +1,6 @@
 #include "minnaert/bubbles/BubblesConfig.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -49,6 +50,10 @@ BubblesConfig readBubblesConfig(ConfigReader& scene) {
     c.cluster.minParticles = r.integer("minParticles", c.cluster.minParticles, {.min = 1, .max = 1e9});
     c.cluster.minCoverage = float(r.number("minCoverage", c.cluster.minCoverage, {.min = 0, .max = 1}));
     c.cluster.minEnclosure = float(r.number("minEnclosure", c.cluster.minEnclosure, {.min = 0, .max = 1}));
+    c.cluster.keepCoverage = float(r.number("keepCoverage", std::min(c.cluster.keepCoverage, c.cluster.minCoverage),
+                                            {.min = 0, .max = c.cluster.minCoverage}));
+    c.cluster.keepEnclosure = float(r.number("keepEnclosure", std::min(c.cluster.keepEnclosure, c.cluster.minEnclosure),
+                                             {.min = 0, .max = c.cluster.minEnclosure}));
     c.cluster.pressureThreshold = float(r.number("pressureThreshold", c.cluster.pressureThreshold, {.min = -1e9, .max = 1e9}));
     c.cluster.cellSize = float(r.number("cellSize", c.cluster.cellSize, {.min = 0, .max = 10, .exclusiveMin = true}));
     const std::string radius = r.choice("radius", "volume", {"volume", "farthest"});

@@ -39,8 +39,10 @@ void BubblesModule::registerWith(Registry& registry) {
                                           std::vector<Entity>& ids = p->idScratch();
                                           ids.resize(t->size());
                                           for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = t->entityAt(i);
-                                          p->cluster(c.jobs, {col.position.span(), col.phase.span(),
-                                                              col.velocity.span(), col.pressure.span()});
+                                          p->cluster(c.jobs,
+                                                     {col.position.span(), col.phase.span(), col.velocity.span(),
+                                                      col.pressure.span()},
+                                                     ids);
                                       }});
     // depends on: bubbles.cluster (bubbles.set).
     registry.addSystem(Phase::Frame, {"bubbles.track", {}, {"bubbles.set", "bubbles.events"},

@@ -19,6 +19,11 @@
 //    not fooled by container walls or floors (those only lower the enclosure a
 //    little), and rejects air floating free above the surface or under a
 //    falling drop (enclosure low).
+//    Hysteresis: a component holding air that was in a bubble in the previous
+//    frame (ClusterInput::wasTrapped) stays a bubble down to keepCoverage and
+//    keepEnclosure, so that a bubble whose cover flickers around minCoverage
+//    (one column's liquid coming and going) is not popped and created again
+//    every frame; a real opening (coverage falling well below) still pops it.
 //  - Pressure: the thesis's rule: cells holding an air particle whose pressure
 //    is >= pressureThreshold; needs the pressure column.
 //  - All: every air cell (tests, debugging).
@@ -55,6 +60,8 @@ struct ClusterConfig {
     TrappedCriterion criterion = TrappedCriterion::Enclosed;
     float minCoverage = 0.9f;         // Enclosed: liquid above this fraction of its columns
     float minEnclosure = 0.5f;        // Enclosed: liquid/solid on this fraction of its faces
+    float keepCoverage = 0.7f;        // Enclosed: a bubble of the last frame stays one down to this (<= minCoverage)
+    float keepEnclosure = 0.4f;       // Enclosed: same for the enclosure (<= minEnclosure)
     float pressureThreshold = 0.0f;   // Pressure: [Pa]
     int minParticles = 1;             // smaller components are not bubbles
     int upAxis = 1;                   // 0 x, 1 y, 2 z (up is +axis, against gravity)
@@ -67,6 +74,7 @@ struct ClusterInput {
     std::span<const std::uint8_t> phases;
     std::span<const Vec3f> velocities;  // optional (empty: zero velocity)
     std::span<const float> pressures;   // required for TrappedCriterion::Pressure
+    std::span<const std::uint8_t> wasTrapped;  // optional: 1 = in a bubble last frame (hysteresis)
 };
 
 struct BubbleSet {

@@ -39,8 +39,10 @@ public:
     explicit BubblePipeline(const BubblesConfig& config = {});
     const BubblesConfig& config() const { return config_; }
 
-    // Stages (in this order each frame).
-    void cluster(JobSystem& jobs, const ClusterInput& input);
+    // Stages (in this order each frame). With ids (the particles' stable ids),
+    // cluster() gives the clusterer which particles were in a bubble last frame
+    // (its hysteresis); without, every component is judged afresh.
+    void cluster(JobSystem& jobs, const ClusterInput& input, std::span<const Entity> ids = {});
     void track(double time, std::span<const Entity> ids);
     void subgrid(JobSystem& jobs, double time, double dt, std::span<const Vec3f> positions,
                  std::span<const Entity> ids);
@@ -69,6 +71,7 @@ private:
     std::vector<BubbleEvent> events_;
     std::size_t emitted_ = 0;  // events_ already emitted this frame
     std::vector<Entity> ids_;
+    std::vector<std::uint8_t> wasTrapped_;
     PipelineStats stats_;
 };
 

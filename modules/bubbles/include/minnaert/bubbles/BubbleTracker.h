@@ -49,6 +49,10 @@ public:
     // input particle i (same indexing as the clustering input).
     void update(double time, BubbleSet& set, std::span<const Entity> ids, std::vector<BubbleEvent>& events);
 
+    // out[i] = 1 when input particle i (stable id ids[i]) was in a bubble at the
+    // last update, else 0: the clusterer's hysteresis input.
+    void trappedLastUpdate(std::span<const Entity> ids, std::vector<std::uint8_t>& out) const;
+
     // Bubbles alive after the last update (persistent ids, ascending).
     std::size_t liveCount() const { return live_.size(); }
     std::uint32_t nextId() const { return nextId_; }
