@@ -132,8 +132,19 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
         ++st.snapshots;
     };
 
+    // Frame k of the PNGs (and of the MP4, shown at k / fps) is the state at t = k x pngEvery x frameDt,
+    // starting with the initial state, so that a voice (placed at its event's simulation time) sounds
+    // when the MP4 shows the frame that first has the bubble, not one frame later.
+    auto writePngFrame = [&]() {
+        const auto r0 = Clock::now();
+        renderer->renderAndSave(*runner, out->framePath(int(st.pngFrames)));
+        st.renderWall += seconds(Clock::now() - r0);
+        ++st.pngFrames;
+    };
+
     try {
         if (pvd) writeSnapshot();  // the initial state
+        if (renderer) writePngFrame();
         for (std::uint64_t f = 0; f < frames; ++f) {
             if (interruptRequested()) {
                 st.status = "interrupted";
@@ -159,12 +170,7 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
                 csv->flush();
             }
             const std::uint64_t done = f + 1;
-            if (renderer && (f % pngEvery == 0)) {
-                const auto r0 = Clock::now();
-                renderer->renderAndSave(*runner, out->framePath(int(st.pngFrames)));
-                st.renderWall += seconds(Clock::now() - r0);
-                ++st.pngFrames;
-            }
+            if (renderer && done % pngEvery == 0) writePngFrame();
             if (pvd && done % snapEvery == 0) writeSnapshot();
             st.outputWall += seconds(Clock::now() - s1);
 
