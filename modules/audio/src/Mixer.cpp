@@ -273,8 +273,32 @@ using I8 = std::int32_t __attribute__((vector_size(32)));
 using F8 = float __attribute__((vector_size(32)));
 using F4 = float __attribute__((vector_size(16)));
 
+// 16 bytes at t + Stride idx[k] for each of the 8 lanes, transposed 8x4 -> 4x8: c[j][k] is
+// float j of lane k's read. (Columns a caller does not use are dropped by the compiler.)
+struct Columns4 {
+    F8 c[4];
+};
+template <int Stride>
+[[gnu::always_inline]] inline Columns4 readTransposed(const float* __restrict t, U8 idx) {
+    F4 q[8];
+    for (int k = 0; k < 8; ++k) std::memcpy(&q[k], t + Stride * idx[k], 16);
+    const F8 t0 = __builtin_shufflevector(q[0], q[4], 0, 1, 2, 3, 4, 5, 6, 7);
+    const F8 t1 = __builtin_shufflevector(q[1], q[5], 0, 1, 2, 3, 4, 5, 6, 7);
+    const F8 t2 = __builtin_shufflevector(q[2], q[6], 0, 1, 2, 3, 4, 5, 6, 7);
+    const F8 t3 = __builtin_shufflevector(q[3], q[7], 0, 1, 2, 3, 4, 5, 6, 7);
+    const F8 u0 = __builtin_shufflevector(t0, t1, 0, 8, 1, 9, 4, 12, 5, 13);
+    const F8 u1 = __builtin_shufflevector(t0, t1, 2, 10, 3, 11, 6, 14, 7, 15);
+    const F8 u2 = __builtin_shufflevector(t2, t3, 0, 8, 1, 9, 4, 12, 5, 13);
+    const F8 u3 = __builtin_shufflevector(t2, t3, 2, 10, 3, 11, 6, 14, 7, 15);
+    return {{__builtin_shufflevector(u0, u2, 0, 1, 8, 9, 4, 5, 12, 13),
+             __builtin_shufflevector(u0, u2, 2, 3, 10, 11, 6, 7, 14, 15),
+             __builtin_shufflevector(u1, u3, 0, 1, 8, 9, 4, 5, 12, 13),
+             __builtin_shufflevector(u1, u3, 2, 3, 10, 11, 6, 7, 14, 15)}};
+}
+
 // 8 lanes of the table at record indices idx (and fraction frac in [0, 1)), by the mode.
-// The gather is the only scalar part: one 4/8/16-byte record read per lane.
+// The gather is the only scalar part: one record read per lane. Reading 16 bytes per lane and
+// transposing in registers beat 8-byte reads inserted lane by lane (1.17x for linear).
 template <Interpolation I>
 [[gnu::always_inline]] inline F8 sampleLanes(const float* __restrict t, U8 idx, F8 frac) {
     if constexpr (I == Interpolation::None) {
@@ -282,36 +306,13 @@ template <Interpolation I>
         for (int k = 0; k < 8; ++k) v[k] = t[idx[k]];
         return v;
     } else if constexpr (I == Interpolation::Linear) {
-        // (value, slope) pairs: a 16-byte read per lane (the pair and the next one, which
-        // is not used; records_ has padding after the last), transposed like the cubic's.
-        F4 q[8];
-        for (int k = 0; k < 8; ++k) std::memcpy(&q[k], t + 2 * idx[k], 16);
-        const F8 t0 = __builtin_shufflevector(q[0], q[4], 0, 1, 2, 3, 4, 5, 6, 7);
-        const F8 t1 = __builtin_shufflevector(q[1], q[5], 0, 1, 2, 3, 4, 5, 6, 7);
-        const F8 t2 = __builtin_shufflevector(q[2], q[6], 0, 1, 2, 3, 4, 5, 6, 7);
-        const F8 t3 = __builtin_shufflevector(q[3], q[7], 0, 1, 2, 3, 4, 5, 6, 7);
-        const F8 u0 = __builtin_shufflevector(t0, t1, 0, 8, 1, 9, 4, 12, 5, 13);
-        const F8 u2 = __builtin_shufflevector(t2, t3, 0, 8, 1, 9, 4, 12, 5, 13);
-        const F8 a = __builtin_shufflevector(u0, u2, 0, 1, 8, 9, 4, 5, 12, 13);
-        const F8 b = __builtin_shufflevector(u0, u2, 2, 3, 10, 11, 6, 7, 14, 15);
-        return a + frac * b;
+        // (value, slope) pair and the next pair, unused (records_ has padding after the last).
+        const Columns4 r = readTransposed<2>(t, idx);
+        return r.c[0] + frac * r.c[1];
     } else {
-        // Four coefficients per lane (16 bytes), transposed 8x4 -> 4x8, then Horner.
-        F4 q[8];
-        for (int k = 0; k < 8; ++k) std::memcpy(&q[k], t + 4 * idx[k], 16);
-        const F8 t0 = __builtin_shufflevector(q[0], q[4], 0, 1, 2, 3, 4, 5, 6, 7);
-        const F8 t1 = __builtin_shufflevector(q[1], q[5], 0, 1, 2, 3, 4, 5, 6, 7);
-        const F8 t2 = __builtin_shufflevector(q[2], q[6], 0, 1, 2, 3, 4, 5, 6, 7);
-        const F8 t3 = __builtin_shufflevector(q[3], q[7], 0, 1, 2, 3, 4, 5, 6, 7);
-        const F8 u0 = __builtin_shufflevector(t0, t1, 0, 8, 1, 9, 4, 12, 5, 13);
-        const F8 u1 = __builtin_shufflevector(t0, t1, 2, 10, 3, 11, 6, 14, 7, 15);
-        const F8 u2 = __builtin_shufflevector(t2, t3, 0, 8, 1, 9, 4, 12, 5, 13);
-        const F8 u3 = __builtin_shufflevector(t2, t3, 2, 10, 3, 11, 6, 14, 7, 15);
-        const F8 c0 = __builtin_shufflevector(u0, u2, 0, 1, 8, 9, 4, 5, 12, 13);
-        const F8 c1 = __builtin_shufflevector(u0, u2, 2, 3, 10, 11, 6, 7, 14, 15);
-        const F8 c2 = __builtin_shufflevector(u1, u3, 0, 1, 8, 9, 4, 5, 12, 13);
-        const F8 c3 = __builtin_shufflevector(u1, u3, 2, 3, 10, 11, 6, 7, 14, 15);
-        return ((c3 * frac + c2) * frac + c1) * frac + c0;
+        // Catmull-Rom coefficients, then Horner.
+        const Columns4 r = readTransposed<4>(t, idx);
+        return ((r.c[3] * frac + r.c[2]) * frac + r.c[1]) * frac + r.c[0];
     }
 }
 
