@@ -69,6 +69,41 @@ TEST_CASE("grid: neighbour lists equal a brute-force search, on 1 and 2 threads"
     }
 }
 
+TEST_CASE("grid: cells are sorted by x and lists carry exact squared distances, far from the origin too") {
+    // Far from the origin the float cell bounds and the binning round differently:
+    // the x-window and row pruning of the list build must still keep every pair.
+    for (const Vec3f offset : {Vec3f{0, 0, 0}, Vec3f{1000.0f, -500.0f, 250.0f}}) {
+        auto pts = randomPoints(2500, 0.4f, 21);
+        for (auto& p : pts) p = p + offset;
+        const float h = 0.07f;
+        SerialJobSystem jobs;
+        NeighbourGrid g;
+        g.build(jobs, pts, h);
+        for (const std::uint32_t c : g.occupiedCells()) {
+            const auto cell = g.cellPoints(c);
+            for (std::size_t k = 1; k < cell.size(); ++k) {
+                const float a = pts[cell[k - 1]].x, b = pts[cell[k]].x;
+                CHECK((a < b || (a == b && cell[k - 1] < cell[k])));
+            }
+        }
+        PhaseTable phases;
+        NeighbourLists l;
+        buildFluidNeighbours(jobs, g, nullptr, phases, h, l);
+        std::size_t pairs = 0;
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            std::set<std::uint32_t> brute;
+            for (std::size_t j = 0; j < pts.size(); ++j)
+                if (j != i && lengthSquared(pts[i] - pts[j]) < h * h) brute.insert(std::uint32_t(j));
+            const auto li = l.of(i);
+            const auto di = l.distances2Of(i);
+            CHECK(std::set<std::uint32_t>(li.begin(), li.end()) == brute);
+            for (std::size_t t = 0; t < li.size(); ++t) CHECK(di[t] == lengthSquared(pts[i] - pts[li[t]]));
+            pairs += brute.size();
+        }
+        CHECK(pairs > 10 * pts.size());  // the case is dense enough to mean something
+    }
+}
+
 TEST_CASE("grid: stride grows so no neighbour is dropped in a dense cluster") {
     SerialJobSystem jobs;
     auto pts = randomPoints(400, 0.02f, 5);  // all within one support radius

@@ -24,6 +24,7 @@ void NeighbourGrid::build(JobSystem& jobs, std::span<const Vec3f> points, float 
                                     std::to_string(cellSize));
     cellSize_ = cellSize;
     invCell_ = 1.0f / cellSize;
+    stencilOccupiedValid_ = false;
     const std::size_t n = points.size();
     const std::size_t grain = 4096;
 
@@ -71,7 +72,9 @@ void NeighbourGrid::build(JobSystem& jobs, std::span<const Vec3f> points, float 
     const std::size_t nc = std::size_t(dims_.x) * std::size_t(dims_.y) * std::size_t(dims_.z);
 
     pointCell_.resize(n);
-    sorted_.resize(n);
+    count_ = n;
+    sorted_.resize(n + kPad);
+    for (std::size_t k = n; k < n + kPad; ++k) sorted_[k] = 0;
     sortedPos_.resize(n);
     cellBegin_.assign(nc + 1, 0);
     std::uint32_t* counts = cellBegin_.data() + 1;
@@ -100,29 +103,54 @@ void NeighbourGrid::build(JobSystem& jobs, std::span<const Vec3f> points, float 
             sorted_[k] = std::uint32_t(i);
         }
     });
-    // Deterministic order inside each cell (ascending point index), then gather.
+    // Deterministic order inside each cell: ascending x, ties by point index (so a
+    // stencil row of consecutive cells is sorted by x), then gather positions.
+    sortedX_.resize(n + kPad);
+    sortedY_.resize(n + kPad);
+    sortedZ_.resize(n + kPad);
+    for (std::size_t k = n; k < n + kPad; ++k) sortedX_[k] = sortedY_[k] = sortedZ_[k] = 0;
     jobs.parallelFor("sph.grid.sortCells", occupied_.size(), 256, [&](IndexRange r, unsigned) {
         for (std::size_t o = r.begin; o < r.end; ++o) {
             const std::uint32_t c = occupied_[o];
             std::uint32_t* first = sorted_.data() + cellBegin_[c];
             std::uint32_t* last = sorted_.data() + cellBegin_[c + 1];
-            // Insertion sort: cells hold a handful of points, usually already sorted.
+            // Insertion sort: cells hold a handful of points.
             for (std::uint32_t* a = first + 1; a < last; ++a) {
                 const std::uint32_t v = *a;
+                const float xv = points[v].x;
                 std::uint32_t* b2 = a;
-                while (b2 > first && *(b2 - 1) > v) {
-                    *b2 = *(b2 - 1);
+                while (b2 > first) {
+                    const std::uint32_t u = *(b2 - 1);
+                    const float xu = points[u].x;
+                    if (!(xu > xv || (xu == xv && u > v))) break;
+                    *b2 = u;
                     --b2;
                 }
                 *b2 = v;
             }
-            for (std::uint32_t* a = first; a < last; ++a) sortedPos_[std::size_t(a - sorted_.data())] = points[*a];
+            for (std::uint32_t* a = first; a < last; ++a) {
+                const std::size_t k = std::size_t(a - sorted_.data());
+                const Vec3f q = points[*a];
+                sortedPos_[k] = q;
+                sortedX_[k] = q.x;
+                sortedY_[k] = q.y;
+                sortedZ_[k] = q.z;
+            }
         }
     });
 }
 
+std::span<const std::uint8_t> NeighbourGrid::stencilOccupied() const {
+    if (!stencilOccupiedValid_) {
+        stencilOccupied_.assign(cellCount(), 0);
+        for (const std::uint32_t c : occupied_) forEachInStencil(cellCoord(c), [&](std::uint32_t n) { stencilOccupied_[n] = 1; });
+        stencilOccupiedValid_ = true;
+    }
+    return stencilOccupied_;
+}
+
 void NeighbourGrid::renumberAfterPermute() {
-    const std::size_t n = sorted_.size();
+    const std::size_t n = count_;
     chunkScratch_.resize(n);
     for (std::size_t k = 0; k < n; ++k) chunkScratch_[k] = pointCell_[sorted_[k]];
     pointCell_.swap(chunkScratch_);

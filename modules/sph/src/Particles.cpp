@@ -27,4 +27,12 @@ ParticleView viewOf(const ParticleColumns& c) {
     return v;
 }
 
+bool singlePhase(const ParticleView& v, std::uint8_t* phase) {
+    const std::uint8_t first = v.count > 0 ? v.phase[0] : std::uint8_t(kLiquid);
+    std::uint8_t diff = 0;
+    for (std::size_t i = 0; i < v.count; ++i) diff |= std::uint8_t(v.phase[i] ^ first);
+    if (phase) *phase = first;
+    return diff == 0;
+}
+
 }  // namespace mn::sph

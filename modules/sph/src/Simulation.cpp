@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
 namespace mn::sph {
 
@@ -279,29 +280,47 @@ void Simulation::computeDensity(JobSystem& jobs) {
     }
     const BoundaryParticles& B = container_.boundary();
     const bool number = config_.solver.densityEstimate == DensityEstimate::Number;
+    std::uint8_t only = kLiquid;
+    const bool uniform = singlePhase(P, &only);
     kernels_.dispatch([&](const auto& K) {
         const float W0 = K.W0();
-        jobs.parallelFor("sph.density", P.count, 512, [&](IndexRange r, unsigned) {
+        auto body = [&](IndexRange r, auto uniformTag) {
+            constexpr bool kUniform = decltype(uniformTag)::value;
+            const float mOnly = mass[only];
+            // Kernel values in a separate loop the compiler vectorises, summed in list
+            // order (the same operations in the same order as one loop over j).
+            PairScratch S(fluidNb_.stride);
             for (std::size_t i = r.begin; i < r.end; ++i) {
                 const Vec3f xi = P.position[i];
                 const std::uint8_t pi = P.phase[i];
+                const auto list = fluidNb_.of(i);
+                const std::size_t m = list.size();
+                {
+                    // |x_i - x_j|^2 as the list build computed it (this step's positions).
+                    const float* __restrict r2 = fluidNb_.distances2Of(i).data();
+                    float* __restrict w = S.b;
+                    for (std::size_t t = 0; t < m; ++t) w[t] = K.W(r2[t]);
+                }
                 float rho;
                 if (number) {
                     // Solenthaler & Pajarola 2008, eq. 4: rho_i = m_i sum_j W_ij.
                     float sum = W0;
-                    for (const std::uint32_t j : fluidNb_.of(i)) sum += K.W(lengthSquared(xi - P.position[j]));
+                    for (std::size_t t = 0; t < m; ++t) sum += S.b[t];
                     rho = mass[pi] * sum;
                 } else {
                     // Thesis 3.3: rho_i = sum_j m_j W_ij (self included).
                     rho = mass[pi] * W0;
-                    for (const std::uint32_t j : fluidNb_.of(i))
-                        rho += mass[P.phase[j]] * K.W(lengthSquared(xi - P.position[j]));
+                    for (std::size_t t = 0; t < m; ++t) rho += (kUniform ? mOnly : mass[P.phase[list[t]]]) * S.b[t];
                 }
                 // Walls: Akinci 2012, eq. 6: + sum_b rho0_i V_b W_ib.
                 float wall = 0;
                 for (const std::uint32_t b : boundaryNb_.of(i)) wall += B.volume[b] * K.W(lengthSquared(xi - B.position[b]));
                 P.density[i] = rho + rho0[pi] * wall;
             }
+        };
+        jobs.parallelFor("sph.density", P.count, 512, [&](IndexRange r, unsigned) {
+            if (uniform) body(r, std::true_type{});
+            else body(r, std::false_type{});
         });
         return 0;
     });

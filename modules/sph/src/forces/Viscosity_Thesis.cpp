@@ -7,6 +7,8 @@
 // acts as mass psi_b = rho0_i V_b (Akinci 2012) with density rho0_i moving at
 // the container's velocity:
 //   a_i += mu_b / rho_i * sum_b V_b (v_b - v_i) lap W(r_ib)
+#include <type_traits>
+
 #include "minnaert/sph/Force.h"
 
 namespace mn::sph {
@@ -26,17 +28,42 @@ public:
         const auto& K = ctx.kernels.mueller;
         const BoundaryParticles& B = ctx.container.boundary();
         const float muB = boundaryViscosity_;
-        ctx.jobs.parallelFor("sph.force.viscosity", P.count, 512, [&](IndexRange r, unsigned) {
+        std::uint8_t only = kLiquid;
+        const bool uniform = singlePhase(P, &only);
+        // One phase: the pair coefficient 0.5 (mu_i + mu_j) m_j is the same for every pair.
+        const float cUniform = 0.5f * (mu[only] + mu[only]) * mass[only];
+        auto body = [&](IndexRange r, auto uniformTag) {
+            constexpr bool kUniform = decltype(uniformTag)::value;
+            // Per pair in three passes (gather, vectorised square roots and divisions,
+            // sum in list order): the same operations in the same order as one loop.
+            PairScratch S(ctx.neighbours.stride);
             for (std::size_t i = r.begin; i < r.end; ++i) {
                 const Vec3f xi = P.position[i], vi = P.velocity[i];
                 const float mui = mu[P.phase[i]];
+                const auto list = ctx.neighbours.of(i);
+                const std::size_t m = list.size();
+                for (std::size_t t = 0; t < m; ++t) {
+                    const std::uint32_t j = list[t];
+                    if constexpr (kUniform) S.b[t] = cUniform;
+                    else S.b[t] = 0.5f * (mui + mu[P.phase[j]]) * mass[P.phase[j]];
+                    S.c[t] = P.density[j];
+                    const Vec3f dv = P.velocity[j] - vi;
+                    S.dx[t] = dv.x;
+                    S.dy[t] = dv.y;
+                    S.dz[t] = dv.z;
+                }
+                {
+                    // |x_i - x_j|^2 as the list build computed it (this step's positions).
+                    const float* __restrict r2 = ctx.neighbours.distances2Of(i).data();
+                    const float* __restrict rho = S.c;
+                    float* __restrict w = S.b;
+                    for (std::size_t t = 0; t < m; ++t) w[t] = w[t] / rho[t] * K.viscosityLaplacian(std::sqrt(r2[t]));
+                }
                 Vec3f sum{};
-                for (const std::uint32_t j : ctx.neighbours.of(i)) {
-                    const Vec3f d = xi - P.position[j];
-                    const float rr = std::sqrt(dot(d, d));
-                    const float w = 0.5f * (mui + mu[P.phase[j]]) * mass[P.phase[j]] / P.density[j] *
-                                    K.viscosityLaplacian(rr);
-                    sum += (P.velocity[j] - vi) * w;
+                for (std::size_t t = 0; t < m; ++t) {
+                    sum.x += S.dx[t] * S.b[t];
+                    sum.y += S.dy[t] * S.b[t];
+                    sum.z += S.dz[t] * S.b[t];
                 }
                 if (muB > 0) {
                     for (const std::uint32_t b : ctx.boundaryNeighbours.of(i)) {
@@ -47,6 +74,10 @@ public:
                 }
                 P.acceleration[i] += sum / P.density[i];
             }
+        };
+        ctx.jobs.parallelFor("sph.force.viscosity", P.count, 512, [&](IndexRange r, unsigned) {
+            if (uniform) body(r, std::true_type{});
+            else body(r, std::false_type{});
         });
     }
 

@@ -9,6 +9,7 @@
 // at the free surface). Time step: acoustic CFL dt <= 0.4 (h/2) / (c + v_max).
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "minnaert/sph/PressureSolver.h"
 
@@ -42,17 +43,43 @@ public:
         });
         const BoundaryParticles& B = ctx.container.boundary();
         const float dt = ctx.dt;
+        std::uint8_t only = kLiquid;
+        const bool uniform = singlePhase(P, &only);
         ctx.kernels.dispatch([&](const auto& K) {
-            ctx.jobs.parallelFor("sph.wcsph.pressureForce", P.count, 512, [&](IndexRange r, unsigned) {
+          auto body = [&](IndexRange r, auto uniformTag) {
+                constexpr bool kUniform = decltype(uniformTag)::value;
+                const float mOnly = mass[only];
+                // Per pair in three passes so that the square roots and divisions run
+                // 4 (or 8) at a time: gather (j order), vectorised factors, then the
+                // sum in j order (the same operations in the same order as one loop).
+                PairScratch S(ctx.neighbours.stride);
                 for (std::size_t i = r.begin; i < r.end; ++i) {
                     const Vec3f xi = P.position[i];
                     const float pi = P.pressure[i], rhoi = P.density[i];
-                    Vec3f f{};
-                    for (const std::uint32_t j : ctx.neighbours.of(i)) {
+                    const auto list = ctx.neighbours.of(i);
+                    const std::size_t m = list.size();
+                    for (std::size_t t = 0; t < m; ++t) {
+                        const std::uint32_t j = list[t];
                         const Vec3f d = xi - P.position[j];
-                        const float rr = std::sqrt(dot(d, d));
-                        const float s = mass[P.phase[j]] * (pi + P.pressure[j]) / (2.0f * P.density[j]);
-                        f -= d * (s * K.gradFactor(rr));
+                        S.dx[t] = d.x;
+                        S.dy[t] = d.y;
+                        S.dz[t] = d.z;
+                        S.a[t] = (kUniform ? mOnly : mass[P.phase[j]]) * (pi + P.pressure[j]);
+                        S.b[t] = 2.0f * P.density[j];
+                    }
+                    // s_ij grad factor: m_j (p_i + p_j) / (2 rho_j) * g(r_ij).
+                    {
+                        // |x_i - x_j|^2 as the list build computed it (this step's positions).
+                        const float* __restrict r2 = ctx.neighbours.distances2Of(i).data();
+                        const float* __restrict den = S.b;
+                        float* __restrict s = S.a;
+                        for (std::size_t t = 0; t < m; ++t) s[t] = s[t] / den[t] * K.gradFactor(std::sqrt(r2[t]));
+                    }
+                    Vec3f f{};
+                    for (std::size_t t = 0; t < m; ++t) {
+                        f.x -= S.dx[t] * S.a[t];
+                        f.y -= S.dy[t] * S.a[t];
+                        f.z -= S.dz[t] * S.a[t];
                     }
                     Vec3f a = f / rhoi;
                     if (pi != 0) {
@@ -66,6 +93,10 @@ public:
                     P.acceleration[i] += a;
                     P.velocity[i] += a * dt;
                 }
+          };
+            ctx.jobs.parallelFor("sph.wcsph.pressureForce", P.count, 512, [&](IndexRange r, unsigned) {
+                if (uniform) body(r, std::true_type{});
+                else body(r, std::false_type{});
             });
             return 0;
         });

@@ -12,15 +12,20 @@
 // Build: a parallel counting sort. Each point's cell index is computed in
 // parallel; counts per cell by atomic increments; an exclusive prefix sum gives
 // compact ranges [cellBegin(c), cellEnd(c)) into sortedIndices(); points are
-// scattered with atomic cursors and every cell's range is then sorted by point
-// index, so the result is the same on any thread count (deterministic).
+// scattered with atomic cursors and every cell's range is then sorted by x
+// (ties by point index), so the result is the same on any thread count
+// (deterministic) and the cells of one x-row of the grid, being consecutive,
+// form one range sorted by x (the neighbour lists search x-windows of it).
 //
 // sortedIndices() is a permutation of [0, n): sorted position k holds point
 // sortedIndices()[k]. It is exactly the `newToOld` argument of
 // mn::Table::permute, so reordering every particle column by cell is
 // `table.permute(grid.sortedIndices())` (then rebuild the grid).
 // sortedPositions() holds the points in that order, so the candidates of one
-// cell are contiguous in memory.
+// cell are contiguous in memory; sortedX/Y/Z() the same coordinates as separate
+// arrays (structure of arrays for vectorised distance tests, padded with
+// paddedTail() zeros so a 4-wide load from the last point stays in bounds;
+// sortedIndices().data() is padded the same way).
 //
 // Queries: forEachInStencil visits the (up to) 27 cells around a cell;
 // forEachNeighbour visits every point within a radius <= cellSize of a point.
@@ -63,7 +68,7 @@ public:
     Vec3f origin() const { return origin_; }     // corner of cell (0,0,0) [m]
     CellCoord dims() const { return dims_; }
     std::size_t cellCount() const { return cellBegin_.empty() ? 0 : cellBegin_.size() - 1; }
-    std::size_t pointCount() const { return sorted_.size(); }
+    std::size_t pointCount() const { return count_; }
     static constexpr std::size_t maxCells() { return std::size_t(1) << 27; }
 
     // Cell of a point (not clamped; check with inside()).
@@ -86,18 +91,28 @@ public:
     // Range of sorted positions [begin, end) of one cell.
     std::uint32_t cellBegin(std::uint32_t cell) const { return cellBegin_[cell]; }
     std::uint32_t cellEnd(std::uint32_t cell) const { return cellBegin_[cell + 1]; }
-    // Point indices of one cell (ascending).
+    // Point indices of one cell (by ascending x, ties by index).
     std::span<const std::uint32_t> cellPoints(std::uint32_t cell) const {
         return {sorted_.data() + cellBegin_[cell], sorted_.data() + cellBegin_[cell + 1]};
     }
     // Cell index of every input point (by input index).
     std::span<const std::uint32_t> pointCells() const { return pointCell_; }
     // Sorted position -> point index (a permutation; Table::permute's newToOld).
-    std::span<const std::uint32_t> sortedIndices() const { return sorted_; }
+    std::span<const std::uint32_t> sortedIndices() const { return {sorted_.data(), count_}; }
     // Points in sorted order.
     std::span<const Vec3f> sortedPositions() const { return sortedPos_; }
+    // Their coordinates as separate arrays, pointCount() + paddedTail() long.
+    const float* sortedX() const { return sortedX_.data(); }
+    const float* sortedY() const { return sortedY_.data(); }
+    const float* sortedZ() const { return sortedZ_.data(); }
+    static constexpr std::size_t paddedTail() { return kPad; }
     // Non-empty cells, ascending (cell indices).
     std::span<const std::uint32_t> occupiedCells() const { return occupied_; }
+
+    // Per cell: 1 if any cell of its 3x3x3 stencil holds a point (a query there may
+    // have neighbours), else 0. Computed on first use after build(): make the
+    // first call from one thread (then safe to read from any).
+    std::span<const std::uint8_t> stencilOccupied() const;
 
     // f(cellIndex) for every cell of the 3x3x3 stencil around c inside the grid.
     template <class F>
@@ -123,16 +138,21 @@ public:
     }
 
 private:
+    static constexpr std::size_t kPad = 8;
     float cellSize_ = 0, invCell_ = 0;
     Vec3f origin_{};
     CellCoord dims_{};
     std::vector<std::uint32_t> cellBegin_;  // cellCount + 1 prefix sums
     std::vector<std::uint32_t> cursor_;     // scatter scratch
     std::vector<std::uint32_t> pointCell_;  // input index -> cell
-    std::vector<std::uint32_t> sorted_;     // sorted position -> input index
+    std::size_t count_ = 0;
+    std::vector<std::uint32_t> sorted_;     // sorted position -> input index (+ kPad zeros)
     std::vector<Vec3f> sortedPos_;
+    std::vector<float> sortedX_, sortedY_, sortedZ_;
     std::vector<std::uint32_t> occupied_;
     std::vector<std::uint32_t> chunkScratch_;
+    mutable std::vector<std::uint8_t> stencilOccupied_;
+    mutable bool stencilOccupiedValid_ = false;
 };
 
 }  // namespace mn::sph

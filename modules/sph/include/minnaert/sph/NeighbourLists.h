@@ -5,9 +5,17 @@
 //
 // Fluid lists hold, for particle i, every j != i with |xi - xj| < h whose phases
 // interact (PhaseTable::interacts, thesis table 3.1: air-air pairs are left
-// out), ascending by sorted grid position. Boundary lists hold boundary
-// particle indices within h. Built per cell: the particles of one cell are
-// tested together against the contiguous candidates of the shared stencil.
+// out), ascending by sorted grid position, each with its squared distance
+// (distances2, so density and viscosity need not gather positions again).
+// Boundary lists hold boundary particle indices within h.
+// Built per cell: the grid sorts each cell by x, so each of the 9 x-rows of the
+// 3x3x3 stencil is one range sorted by x; the cell's points, in ascending x and
+// four at a time, test only the row's x-window (p.x - h, p.x + h), found by
+// pointers that only move forward, and skip rows whose [y, z] slab is farther
+// than h (both prunings widened by a slack so they never drop a pair the exact
+// float test keeps); the distance test runs 4 candidates at a time (SSE2).
+// Boundary queries skip cells with no boundary point in their stencil and find
+// each row's window by binary search.
 // The stride grows when a particle has more neighbours than it (rebuild), so
 // nothing is ever dropped.
 #include <cstdint>
@@ -25,12 +33,37 @@ struct NeighbourLists {
     std::uint32_t stride = 0;
     std::vector<std::uint32_t> counts;   // per particle
     std::vector<std::uint32_t> indices;  // particle i's list at [i*stride, i*stride+counts[i])
+    // Fluid lists only: |x_i - x_j|^2 [m^2] of each entry (same layout as indices,
+    // computed as lengthSquared(x_i - x_j), bit for bit), valid for the positions the
+    // lists were built on: the current step's until integration moves the particles.
+    std::vector<float> distances2;
 
     std::span<const std::uint32_t> of(std::size_t i) const {
         return {indices.data() + i * stride, counts[i]};
     }
+    std::span<const float> distances2Of(std::size_t i) const {
+        return {distances2.data() + i * stride, counts[i]};
+    }
     std::size_t size() const { return counts.size(); }
     std::size_t totalPairs() const;
+};
+
+// Per-pair scratch for one particle's list (capacity >= stride, rounded up to 8):
+// hot loops gather a pair's data here in list order, compute the pair factors in
+// a separate loop the compiler vectorises (square roots, divisions), then sum in
+// list order. Make one per parallel chunk.
+struct PairScratch {
+    std::vector<float> storage;
+    float *dx, *dy, *dz, *a, *b, *c;
+    explicit PairScratch(std::size_t capacity) : storage(6 * ((capacity + 7) & ~std::size_t(7))) {
+        const std::size_t cap = (capacity + 7) & ~std::size_t(7);
+        dx = storage.data();
+        dy = dx + cap;
+        dz = dy + cap;
+        a = dz + cap;
+        b = a + cap;
+        c = b + cap;
+    }
 };
 
 // Fluid-fluid lists for all points of `grid` (built on the same positions).

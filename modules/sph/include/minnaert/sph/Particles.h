@@ -82,4 +82,8 @@ struct ParticleView {
 };
 ParticleView viewOf(const ParticleColumns& c);
 
+// True if every particle has the same phase (then *phase is it; true for none):
+// hot loops then take per-pair masses and viscosities out of the phase table once.
+bool singlePhase(const ParticleView& v, std::uint8_t* phase);
+
 }  // namespace mn::sph
