@@ -34,7 +34,7 @@ TEST_CASE("air config: blocks, entrainment, escape and coupling are read and ran
         "blocks": [ {"shape": "box", "min": [0,0,0], "max": [1,1,1]},
                     {"shape": "sphere", "center": [0,1,0], "radius": 0.1, "fill": true},
                     {"shape": "cylinder", "center": [0,0,0], "radius": 0.1, "height": 0.2} ],
-        "entrainment": {"minImpactSpeed": 1.5, "maxPerStep": 3},
+        "entrainment": {"minImpactSpeed": 1.5, "maxPerStep": 3, "volumeFraction": 0.1},
         "escape": {"colour": 0.2},
         "coupling": {"model": "thesis", "maxAcceleration": 50}}})");
     REQUIRE(c.blocks.size() == 3);
@@ -47,6 +47,7 @@ TEST_CASE("air config: blocks, entrainment, escape and coupling are read and ran
     CHECK(c.entrainment.enabled);
     CHECK(c.entrainment.minImpactSpeed == doctest::Approx(1.5));
     CHECK(c.entrainment.maxPerStep == 3);
+    CHECK(c.entrainment.volumeFraction == doctest::Approx(0.1));
     CHECK(c.escape.colour == doctest::Approx(0.2));
     CHECK(c.coupling.model == CouplingModel::Thesis);
     CHECK(c.buoyancy == doctest::Approx(2));
@@ -69,4 +70,5 @@ TEST_CASE("air config: bad input names the field") {
     CHECK(message(R"({"air": {"blocks": [{"shape": "box", "min": [0,0,0], "max": [0,1,1]}]}})").find("max") !=
           std::string::npos);
     CHECK(message(R"({"air": {"escape": {"color": 0.2}}})").find("color") != std::string::npos);
+    CHECK(message(R"({"air": {"entrainment": {"volumeFraction": 2}}})").find("volumeFraction") != std::string::npos);
 }

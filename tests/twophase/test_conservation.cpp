@@ -96,7 +96,9 @@ TEST_CASE("thesis scene 1 (drop into pool), coarse and short: stable, nothing lo
                                           << " trapped " << d.airTrapped << " created " << d.airCreated << " escaped "
                                           << d.airEscaped << " max disp/h " << maxDisp);
     CHECK(maxDisp < 1.0f);
-    CHECK(d.airTrapped > 0);  // the drop dragged air into the pool
+    // The drop dragged air into the pool: some is trapped, or was and has escaped
+    // (escape removes only air that has been trapped).
+    CHECK(d.airTrapped + d.airEscaped > 0);
 }
 
 TEST_CASE("engine: TwoPhaseModule runs after sph.integrate and moves the air every step") {

@@ -1,6 +1,9 @@
 #include "ModuleConfigs.h"
 
 #include <minnaert/engine/Config.h>
+#if MN_HAVE_SPH
+#include <minnaert/sph/twophase/TwoPhase.h>
+#endif
 
 namespace mn::app {
 
@@ -9,6 +12,12 @@ ModuleConfigs readModuleConfigs(ConfigReader& scene) {
 #if MN_HAVE_SPH
     m.sph = sph::readSphConfig(scene);
     m.air = sph::twophase::readAirConfig(scene);
+    try {  // solver and air together (dfsph + air is rejected): also for --check
+        sph::SceneConfig probe = m.sph;
+        sph::twophase::configurePhases(m.air, probe);
+    } catch (const ConfigError& e) {
+        throw ConfigError(scene.source() + ": " + e.what());
+    }
 #endif
 #if MN_HAVE_BUBBLES
     m.bubbles = bubbles::readBubblesConfig(scene);

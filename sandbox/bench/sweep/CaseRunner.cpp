@@ -134,7 +134,13 @@ CaseResult runCase(const CaseSpec& spec) {
     // (every limit at once: CFL, force, viscosity, the solver's and the air's),
     // applied in the loop below; 1 = the modules' defaults.
     config.timeStep.maxSubsteps = 1 << 30;  // this loop steps one at a time; the wall limit guards it
-    sph::twophase::configurePhases(air, config);
+    try {
+        sph::twophase::configurePhases(air, config);
+    } catch (const ConfigError& e) {  // e.g. dfsph with air: the scene is rejected, nothing runs
+        R.verdict = Verdict::Stalled;
+        R.reason = std::string("rejected: ") + e.what();
+        return R;
+    }
 
     std::unique_ptr<JobSystem> jobs = makeJobSystem(spec.threads);
     sph::Simulation sim(config);

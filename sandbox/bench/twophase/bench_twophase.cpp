@@ -1,7 +1,8 @@
 // bench_twophase: cost of the air phase and time per step at the thesis's scale.
 //
 //   bench_twophase [--csv out/bench/twophase.csv] [--threads 2] [--steps 100]
-//                  [--validate SECONDS]   (stability run of the three thesis scenes)
+//                  [--validate SECONDS [--scene NAME|FILE.json]]   (stability run of the thesis scenes)
+//                  [--step-log FILE.csv [--dump-step N]]   (per-step log / particles of step N)
 //
 // 1. The same pool (thesis scene 1, scenes/drop_into_pool.json) with the air
 //    phase and with liquid only: ms per step.
@@ -80,6 +81,8 @@ int main(int argc, char** argv) {
     double validate = 0;
     std::string only;  // --scene NAME: validate this scene only
     bool bench = true;
+    std::string stepLog;  // --step-log FILE: one CSV row per step of the validation run
+    unsigned long long dumpStep = 0;  // --dump-step N: particles of step N to <step-log>.particles.csv
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto next = [&]() -> std::string {
@@ -95,8 +98,10 @@ int main(int argc, char** argv) {
         else if (a == "--validate") validate = std::stod(next());
         else if (a == "--scene") only = next();
         else if (a == "--no-bench") bench = false;
+        else if (a == "--step-log") stepLog = next();
+        else if (a == "--dump-step") dumpStep = std::stoull(next());
         else {
-            std::fprintf(stderr, "usage: bench_twophase [--csv PATH] [--threads N] [--steps N] [--validate SECONDS [--scene NAME]] [--no-bench]\n");
+            std::fprintf(stderr, "usage: bench_twophase [--csv PATH] [--threads N] [--steps N] [--validate SECONDS [--scene NAME|FILE.json]] [--step-log CSV [--dump-step N]] [--no-bench]\n");
             return 2;
         }
     }
@@ -136,9 +141,13 @@ int main(int argc, char** argv) {
 
     // 3: stability of the thesis's three scenes.
     if (validate > 0) {
-        for (const char* scene : {"drop_into_pool", "several_drops", "shaken_container"}) {
-            if (!only.empty() && only != scene) continue;
-            const std::string path = root + "/scenes/" + scene + ".json";
+        std::vector<std::string> scenes = {"drop_into_pool", "several_drops", "shaken_container"};
+        const bool file = only.size() > 5 && only.substr(only.size() - 5) == ".json";  // --scene path/to/scene.json
+        if (file) scenes = {only};
+        for (const std::string& sceneName : scenes) {
+            if (!file && !only.empty() && only != sceneName) continue;
+            const std::string path = file ? sceneName : root + "/scenes/" + sceneName + ".json";
+            const char* scene = sceneName.c_str();
             ConfigReader r = ConfigReader::fromFile(path);
             (void)r.string("name", ""); (void)r.string("description", ""); (void)r.number("duration", 0);
             SceneConfig sph = readSphConfig(r);
@@ -151,11 +160,45 @@ int main(int argc, char** argv) {
             float maxDisp = 0;
             std::size_t maxLost = 0, maxTrapped = 0;
             const auto t0 = Clock::now();
+            std::ofstream log;
+            if (!stepLog.empty()) {
+                log.open(stepLog);
+                log << "step,time,dt,limit,vmax,liquid,air,trapped,created,escaped,max_disp_h,max_air_speed,wall_s\n";
+            }
             try {
                 tp.initialize(*jobs);
                 const int frames = int(std::lround(validate * 30));
                 for (int f = 0; f < frames; ++f) {
-                    tp.advance(*jobs, 1.0 / 30);
+                    // tp.advance(1/30) step by step, so that each step can be logged.
+                    const double end = sim.time() + 1.0 / 30;
+                    while (end - sim.time() > 1e-9) {
+                        const double remaining = end - sim.time();
+                        float step = sim.nextTimeStep(*jobs, float(remaining));
+                        const std::string limit = sim.diagnostics().dtLimit;
+                        if (double(step) < remaining && remaining < 2.0 * double(step)) step = float(remaining * 0.5);
+                        sim.step(*jobs, step);
+                        tp.afterStep(*jobs, step);
+                        if (log.is_open() && sim.stepCount() == dumpStep) {
+                            std::ofstream dump(stepLog + ".particles.csv");
+                            dump << "row,phase,x,y,z,vx,vy,vz,density,pressure,colour,trapped\n";
+                            const ParticleView P = sim.view();
+                            const auto& c = tp.columns();
+                            for (std::size_t i = 0; i < P.count; ++i)
+                                dump << i << "," << int(P.phase[i]) << "," << P.position[i].x << "," << P.position[i].y
+                                     << "," << P.position[i].z << "," << P.velocity[i].x << "," << P.velocity[i].y
+                                     << "," << P.velocity[i].z << "," << P.density[i] << "," << P.pressure[i] << ","
+                                     << (tp.enabled() ? c.colour.colour[i] : 0.0f) << ","
+                                     << (tp.enabled() ? int(c.trapped[i]) : 0) << "\n";
+                        }
+                        if (log.is_open()) {
+                            const auto& d = tp.diagnostics();
+                            log << sim.stepCount() << "," << sim.time() << "," << step << "," << limit << ","
+                                << sim.diagnostics().maxSpeed << "," << d.liquidCount << "," << d.airCount << ","
+                                << d.airTrapped << "," << d.airCreated << "," << d.airEscaped << ","
+                                << d.maxAirDisplacement << "," << d.maxAirSpeed << ","
+                                << std::chrono::duration<double>(Clock::now() - t0).count() << "\n";
+                        }
+                    }
                     const auto& d = tp.diagnostics();
                     maxDisp = std::max(maxDisp, d.maxAirDisplacement);
                     maxLost = std::max(maxLost, sim.diagnostics().lost);

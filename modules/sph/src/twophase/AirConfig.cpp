@@ -66,6 +66,8 @@ AirConfig readAirConfig(ConfigReader& scene) {
         float(e.number("minImpactSpeed", c.entrainment.minImpactSpeed, {.min = 0, .max = 100}));
     c.entrainment.surfaceColour =
         float(e.number("surfaceColour", c.entrainment.surfaceColour, {.min = 0, .max = 1}));
+    c.entrainment.volumeFraction =
+        float(e.number("volumeFraction", c.entrainment.volumeFraction, {.min = 0, .max = 1}));
     c.entrainment.maxPerStep = e.integer("maxPerStep", c.entrainment.maxPerStep, {.min = 0, .max = 100000});
     c.entrainment.cooldown = float(e.number("cooldown", c.entrainment.cooldown, {.min = 0, .max = 100}));
     c.entrainment.maxAirParticles =

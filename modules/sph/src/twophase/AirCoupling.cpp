@@ -32,7 +32,9 @@ void AirStepStart::apply(ForceContext& ctx) {
     // has the bubble's pressure and holds its volume against the liquid.
     const float mA = ctx.phases[kAir].particleMass;
     const float h = ctx.kernels.supportRadius;
-    ctx.kernels.dispatch([&](const auto& K) {
+    // With air-air pairs in the lists (drag coupling, configurePhases) the
+    // density stage has counted them already.
+    if (!ctx.phases.interacts[kAir][kAir]) ctx.kernels.dispatch([&](const auto& K) {
         ctx.jobs.parallelFor("twophase.airDensity", p.count, 512, [&](IndexRange r, unsigned) {
             for (std::size_t i = r.begin; i < r.end; ++i) {
                 if (p.phase[i] != kAir) continue;
@@ -108,6 +110,8 @@ void AirCoupling::apply(JobSystem& jobs, Simulation& sim, const TwoPhaseColumns&
     newPosition_.resize(n);
     const std::size_t grain = 256;
     const bool airPressure = C.airPressure;
+    const bool airListed = phases.interacts[kAir][kAir];
+    const float h2 = h * h;
     const Partial total = sim.kernels().dispatch([&](const auto& KK) { return parallelReduce(
         jobs, "twophase.coupling.air", n, grain, Partial{}, partials_,
         [&](IndexRange range) {
@@ -120,7 +124,7 @@ void AirCoupling::apply(JobSystem& jobs, Simulation& sim, const TwoPhaseColumns&
                 Vec3f uL{};
                 float wL = 0;
                 if (drag) {
-                    // Liquid around (lists hold only liquid for an air particle: table 3.1).
+                    // Liquid around.
                     Vec3f aL{};
                     for (const std::uint32_t j : nb.of(i)) {
                         if (P.phase[j] != kLiquid) continue;
@@ -133,11 +137,12 @@ void AirCoupling::apply(JobSystem& jobs, Simulation& sim, const TwoPhaseColumns&
                         uL = uL / wL;
                         aL = aL / (wL * dt);
                     }
-                    // Air around (not in the lists): the grid of this step (start positions).
+                    // Air around: in the lists when air-air pairs are listed
+                    // (configurePhases), otherwise the grid of this step (start positions).
                     Vec3f uA{}, fAir{};
                     float wA = 0;
                     const float pi = P.pressure[i];
-                    grid.forEachNeighbour(x0, h, [&](std::uint32_t k, float d2) {
+                    const auto airNeighbour = [&](std::uint32_t k, float d2) {
                         if (k == i || P.phase[k] != kAir) return;
                         const float w = K.W(d2);
                         wA += w;
@@ -147,7 +152,15 @@ void AirCoupling::apply(JobSystem& jobs, Simulation& sim, const TwoPhaseColumns&
                         const Vec3f d = x0 - xs[k];
                         const float len = std::sqrt(d2);
                         if (airPressure && len > 0) fAir -= d * (0.5f * (pi + P.pressure[k]) * V * V * KK.gradFactor(len));
-                    });
+                    };
+                    if (airListed) {
+                        for (const std::uint32_t k : nb.of(i)) {
+                            const float d2 = lengthSquared(x0 - xs[k]);
+                            if (d2 < h2) airNeighbour(k, d2);
+                        }
+                    } else {
+                        grid.forEachNeighbour(x0, h, airNeighbour);
+                    }
                     if (wA > 0) uA = uA / wA;  // alone: relax to still air (uA = 0)
                     // Inertia of a bubble's air: its added mass (the liquid it must push
                     // aside), also inside a bubble where phi ~ 0 (the bubble moves as one).

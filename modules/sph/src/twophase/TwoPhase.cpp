@@ -8,6 +8,16 @@
 namespace mn::sph::twophase {
 
 void configurePhases(const AirConfig& air, SceneConfig& sph) {
+    // DFSPH (src/solvers/DFSPH.cpp) is written with mass-weighted sums (m_j grad W):
+    // an air neighbour weighs m_air = m_liquid / 829, so the liquid's pressure does
+    // not feel the air, the liquid closes over every bubble and the air is squeezed
+    // out (unstable in the stability sweep). Until it has a volume-weighted form,
+    // air needs a weakly compressible solver.
+    if (air.enabled && sph.solver.method == "dfsph")
+        throw ConfigError(
+            "solver.method \"dfsph\" does not support the air phase (its mass-weighted sums do not see air "
+            "particles at the real density ratio, so the liquid collapses the bubbles): use \"wcsph\" or \"tait\" "
+            "with \"air\", or disable \"air\" (docs/TWOPHASE.md)");
     PhaseParams& a = sph.phases[kAir];
     a.restDensity = air.restDensity;
     a.viscosity = air.viscosity;
@@ -21,6 +31,15 @@ void configurePhases(const AirConfig& air, SceneConfig& sph) {
     // air no density deficit. Required with real air: the mass estimate would
     // give an air particle in water ~829 times its rest density.
     if (air.enabled) sph.solver.densityEstimate = DensityEstimate::Number;
+    // Drag coupling: air-air pairs in the neighbour lists, so that the number
+    // density of an air particle counts the air around it (a bubble's air has
+    // the bubble's pressure) and the coupling and escape find the air around
+    // from the lists instead of a grid search. Table 3.1 (air-air: nothing)
+    // still holds for the motion: the coupling recomputes every air velocity
+    // from the step's start state, so the SPH's own air-air forces are
+    // discarded, and air-air pairs touch no liquid particle. The thesis model
+    // (a = f / rho for air) keeps table 3.1 in the lists.
+    if (air.enabled && air.coupling.model == CouplingModel::Drag) sph.phases.interacts[kAir][kAir] = true;
 }
 
 TwoPhase::TwoPhase(Simulation& sim, const AirConfig& config)

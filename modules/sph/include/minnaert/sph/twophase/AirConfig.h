@@ -15,7 +15,8 @@
 //     "blocks": [ {"shape": "box", "min": [..], "max": [..]}, {"shape": "sphere", "center": [..], "radius": r},
 //                 {"shape": "cylinder", "center": [..] (base), "radius": r, "height": H} ],
 //     "entrainment": {"enabled": true, "minImpactSpeed": 0.6, "surfaceColour": 0.8,
-//                     "maxPerStep": 8, "cooldown": 0.05, "maxAirParticles": 4000},
+//                     "volumeFraction": 0.064, "maxPerStep": 8, "cooldown": 0.05,
+//                     "maxAirParticles": 4000},
 //     "escape": {"enabled": true, "colour": 0.3},
 //     "coupling": {"model": "drag", "dragCoefficient": 2.667, "addedMass": 0.5,
 //                  "maxAcceleration": 200, "maxDisplacement": 0.25, "twoWay": true,
@@ -46,17 +47,24 @@ struct AirBlock {
     bool contains(Vec3f p) const;
 };
 
-// Creation of air where the liquid entrains it: a liquid particle at the free
-// surface (colour below surfaceColour) moving into the liquid faster than
-// minImpactSpeed relative to the liquid it hits (a drop or a wave crest closing
-// over the surface) leaves an air particle behind it (Ihmsen et al. 2011's
-// velocity-based trapped-air heuristic, simplified).
+// Creation of air where the liquid entrains it (AirLifecycle.h): a liquid
+// particle at the free surface (colour, walls counted as liquid, below
+// surfaceColour) that hits the liquid it meets at a relative normal speed V is
+// an impactor of diameter d = (6 V_p / pi)^(1/3) (V_p its volume). It entrains
+// air only when its Weber number reaches the lower edge of the entrainment band
+// of Oguz & Prosperetti 1990 / Prosperetti & Oguz 1993,
+//     We >= 41.3 Fr^0.179,  Fr = V^2 / (g d),  We = rho V^2 d / sigma  (d the DIAMETER),
+// and V >= minImpactSpeed (a floor above the solver's surface noise). Each
+// impactor (once per cooldown) adds volumeFraction * V_p to the entrained-air
+// volume; an air particle is made whenever that volume reaches one air
+// particle's volume.
 struct EntrainmentConfig {
     bool enabled = false;
-    float minImpactSpeed = 0.6f;   // [m/s] relative normal speed of the impact
+    float minImpactSpeed = 0.6f;   // [m/s] floor on the relative normal speed of the impact
     float surfaceColour = 0.8f;    // colour (0..1) below which a liquid particle is at the surface
+    float volumeFraction = 0.064f; // entrained air volume / impactor volume ((0.2 mm / 0.5 mm)^3, see AirLifecycle.h)
     int maxPerStep = 8;            // new air particles per step at most
-    float cooldown = 0.05f;        // [s] one liquid particle entrains at most once per cooldown
+    float cooldown = 0.05f;        // [s] one liquid particle counts as an impactor at most once per cooldown
     int maxAirParticles = 4000;    // no creation above this air count
 };
 

@@ -31,6 +31,8 @@ namespace mn::sph::twophase {
 
 // Sets the air entry of the phase table (rest density, viscosity, mass,
 // stiffness when given) and the number-density estimate when air is enabled.
+// Throws mn::ConfigError when air is enabled with solver.method "dfsph" (not
+// supported with air: docs/TWOPHASE.md).
 void configurePhases(const AirConfig& air, SceneConfig& sph);
 
 class TwoPhase {
