@@ -243,7 +243,11 @@ def chart_knobs(rows, out_dir):
     fig, ax = plt.subplots(figsize=(8, 0.35 * len(rows) + 1.2))
     names = [r["configuration"] for r in rows]
     costs = [num(r["cost_2t"]) for r in rows]
-    ax.barh(range(len(rows)), costs, color=["#d62728" if i == 0 else "#1f77b4" for i in range(len(rows))])
+    ax.barh(range(len(rows)), [c if finite(c) else 0 for c in costs],
+            color=["#d62728" if i == 0 else "#1f77b4" for i in range(len(rows))])
+    for i, (r, c) in enumerate(zip(rows, costs)):
+        if not finite(c):  # did not run to the end: no cost to draw
+            ax.annotate(r["verdict"], (0, i), xytext=(3, -3), textcoords="offset points", fontsize=7)
     ax.set_yticks(range(len(rows)), names)
     ax.invert_yaxis()
     ax.set_xlabel("cost [wall s per simulated s, 2 threads]")
@@ -317,7 +321,7 @@ def page_tables(d):
         t["knobs"] = table(["configuration", "particles", "verdict", "cost 2 thr", "saving", "bubbles ms/frame",
                             "surface ms/frame", "bubbles", "mean radius [mm]", "sub-grid spawned"],
                            [[r["configuration"], fmt(r["particles"], 6), r["verdict"], fmt(r["cost_2t"]),
-                             f"{100 * num(r['saving_vs_full']):.0f} %", fmt(r["bubbles_ms_per_frame"]),
+                             (f"{100 * num(r['saving_vs_full']):.0f} %" if finite(num(r['saving_vs_full'])) else "-"), fmt(r["bubbles_ms_per_frame"]),
                              fmt(r["surface_ms_per_frame"]), fmt(r["bubble_count"]),
                              fmt(1e3 * num(r["mean_bubble_radius"])), fmt(r["subgrid_spawned"])]
                             for r in d["knobs"]])

@@ -63,7 +63,7 @@ Mixer::Mixer(const AudioConfig& config, std::shared_ptr<const WaveBank> bank)
                     // one-shot's start y = 0, a loop wraps (y[-1] = y[L-1]).
                     const float ym = i > 0 ? y[i - 1] : (t.looped() ? y[L - 1] : 0.0f);
                     const float y0 = y[i], y1 = y[i + 1];
-                    const float y2 = i + 2 <= L + 1 ? y[i + 2] : 0.0f;
+                    const float y2 = i + 2 <= L + 1 ? y[i + 2] : (t.looped() ? y[i + 2 - L] : 0.0f);
                     q[0] = y0;
                     q[1] = 0.5f * (y1 - ym);
                     q[2] = ym - 2.5f * y0 + 2.0f * y1 - 0.5f * y2;

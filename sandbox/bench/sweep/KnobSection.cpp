@@ -75,10 +75,14 @@ CsvTable runKnobs(const SweepOptions& o) {
         const CaseResult r = k == 0 ? first : runCase(var.spec);
         if (std::isnan(fullCost)) fullCost = r.costPerSimSecond;
         const double frames = std::max(1.0, std::round(r.simulatedSeconds / var.spec.frame));
+        // A configuration that did not run to the end (unstable, or rejected by the modules,
+        // e.g. dfsph with air) saves nothing: no cost, no saving.
+        const bool ok = r.verdict == Verdict::Stable;
+        const std::string verdict = r.reason.rfind("rejected", 0) == 0 ? "rejected" : verdictName(r.verdict);
+        const double cost = ok ? r.costPerSimSecond : NAN;
         t.addRow({var.name, var.spec.solver, var.spec.spacing, var.spec.dtFactor, var.spec.air ? 1.0 : 0.0,
                   var.spec.bubbles ? 1.0 : 0.0, var.spec.subgrid ? 1.0 : 0.0, var.spec.surface ? 1.0 : 0.0,
-                  double(r.particles), std::string(verdictName(r.verdict)), r.costPerSimSecond,
-                  1.0 - r.costPerSimSecond / fullCost, r.bubblesMs / frames, r.surfaceMs / frames, double(r.bubbleCount),
+                  double(r.particles), verdict, cost, 1.0 - cost / fullCost, r.bubblesMs / frames, r.surfaceMs / frames, double(r.bubbleCount),
                   r.meanBubbleRadius, double(r.subgridSpawned), double(r.surfaceTriangles)});
         if (o.log) {
             char buf[200];
