@@ -228,8 +228,17 @@ private:
             }
             if (ui_.applyRequested) {
                 ui_.applyRequested = false;
+                const Scene previous = scene_;
                 sceneFromUi(ui_, scene_);
-                startScene();
+                try {
+                    startScene();
+                    ui_.message.clear();
+                } catch (const std::exception& ex) {  // e.g. the air phase with dfsph: keep the running scene
+                    const std::string why = std::string("not applied: ") + ex.what();
+                    scene_ = previous;
+                    startScene();
+                    ui_.message = why;
+                }
             }
             if (ui_.resetRequested) {
                 ui_.resetRequested = false;
