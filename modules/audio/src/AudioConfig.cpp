@@ -50,6 +50,15 @@ const char* interpolationName(Interpolation mode) {
     return "?";
 }
 
+bool interpolationFromName(const std::string& name, Interpolation& mode) {
+    for (Interpolation m : {Interpolation::None, Interpolation::Linear, Interpolation::Cubic})
+        if (name == interpolationName(m)) {
+            mode = m;
+            return true;
+        }
+    return false;
+}
+
 AudioConfig readAudioConfig(ConfigReader& scene) {
     AudioConfig c;
     ConfigReader a = scene.object("audio");
@@ -68,10 +77,7 @@ AudioConfig readAudioConfig(ConfigReader& scene) {
     c.stealFadeTime = float(a.number("stealFadeTime", c.stealFadeTime, {.min = 0, .max = 0.05, .exclusiveMin = true}));
     c.cullLevel = float(a.number("cullLevel", c.cullLevel, {.min = 0, .max = 0.999}));
     c.referenceDistance = float(a.number("referenceDistance", c.referenceDistance, {.min = 0, .max = 1e6, .exclusiveMin = true}));
-    const std::string interp = a.choice("interpolation", "linear", {"none", "linear", "cubic"});
-    c.interpolation = interp == "none" ? Interpolation::None
-                    : interp == "cubic" ? Interpolation::Cubic
-                                        : Interpolation::Linear;
+    interpolationFromName(a.choice("interpolation", "linear", {"none", "linear", "cubic"}), c.interpolation);
     c.eventCapacity = a.integer("eventCapacity", c.eventCapacity, {.min = 2, .max = 1 << 24});
     c.pendingCapacity = a.integer("pendingCapacity", c.pendingCapacity, {.min = 1, .max = 1 << 24});
     c.hrtf = a.boolean("hrtf", c.hrtf);

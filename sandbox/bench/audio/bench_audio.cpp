@@ -107,10 +107,7 @@ int main(int argc, char** argv) {
         else if (!std::strcmp(argv[i], "--quick")) quick = true;
         else if (!std::strcmp(argv[i], "--interpolation") && i + 1 < argc) {
             const std::string m = argv[++i];
-            if (m == "none") mode = Interpolation::None;
-            else if (m == "linear") mode = Interpolation::Linear;
-            else if (m == "cubic") mode = Interpolation::Cubic;
-            else {
+            if (!interpolationFromName(m, mode)) {
                 std::fprintf(stderr, "bench_audio: --interpolation must be none, linear or cubic, not '%s'\n", m.c_str());
                 return 2;
             }

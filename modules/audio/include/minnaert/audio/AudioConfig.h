@@ -59,6 +59,8 @@ struct AudioConfig {
 
 const char* outputName(OutputKind kind);
 const char* interpolationName(Interpolation mode);
+// The mode named "none", "linear" or "cubic" (interpolationName's inverse); false for any other name.
+bool interpolationFromName(const std::string& name, Interpolation& mode);
 
 // Reads the "audio" key of the scene root (absent: defaults); calls finish() on it.
 AudioConfig readAudioConfig(ConfigReader& scene);
