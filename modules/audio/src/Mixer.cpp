@@ -267,6 +267,10 @@ void Mixer::startDue(std::int64_t blockEnd, const Listener& listener) {
     }
 }
 
+// The lane helpers below return 32-byte vectors; they are always inlined into the voice
+// loop of this file, so the ABI GCC warns about (-Wpsabi) is never used. (Not popped: GCC
+// reports it where the templates are instantiated, at the end of the file.)
+#pragma GCC diagnostic ignored "-Wpsabi"
 namespace {
 using U8 = std::uint32_t __attribute__((vector_size(32)));
 using I8 = std::int32_t __attribute__((vector_size(32)));

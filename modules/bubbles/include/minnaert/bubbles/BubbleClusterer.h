@@ -74,7 +74,7 @@ struct ClusterInput {
     std::span<const std::uint8_t> phases;
     std::span<const Vec3f> velocities;  // optional (empty: zero velocity)
     std::span<const float> pressures;   // required for TrappedCriterion::Pressure
-    std::span<const std::uint8_t> wasTrapped;  // optional: 1 = in a bubble last frame (hysteresis)
+    std::span<const std::uint8_t> wasTrapped{};  // optional: 1 = in a bubble last frame (hysteresis)
 };
 
 struct BubbleSet {
