@@ -245,6 +245,27 @@ TEST_CASE("a time step far above the CFL limit is caught by the adaptive step") 
     CHECK(f.nextTimeStep(jobs, 1.0f) <= cflLimit * 1.0001f);
 }
 
+TEST_CASE("a sliver of a step (below timeStep.min) does not kick the incompressible solver") {
+    SceneConfig cfg = test::sceneFromJson(R"({
+      "spacing": 0.02, "kernel": "cubic", "solver": { "method": "dfsph" },
+      "container": { "shape": "box", "size": [0.6, 0.4, 0.2] },
+      "fluid": [ { "shape": "box", "min": [-0.3, 0, -0.1], "max": [-0.1, 0.3, 0.1] } ]
+    })");
+    Simulation sim(cfg);
+    SerialJobSystem jobs;
+    sim.initialize(jobs);
+    sim.advance(jobs, 0.05);
+    const double ke = sim.diagnostics().kineticEnergy, t = sim.time();
+    const std::size_t steps = sim.stepCount();
+    sim.step(jobs, 1e-10f);  // a caller's frame end 1e-10 s past its last step
+    CHECK(sim.time() == doctest::Approx(t + 1e-10).epsilon(1e-12));
+    CHECK(sim.stepCount() == steps + 1);
+    CHECK(sim.diagnostics().kineticEnergy == doctest::Approx(ke).epsilon(1e-4));
+    sim.advance(jobs, 0.02);
+    CHECK(sim.diagnostics().kineticEnergy < 4 * ke);  // the collapse goes on, no kick
+    CHECK(sim.diagnostics().lost == 0);
+}
+
 TEST_CASE("non-finite state stops with a message naming the step and the particle") {
     Simulation sim(test::sceneFromJson(sloshJson("wcsph")));
     SerialJobSystem jobs;

@@ -196,6 +196,14 @@ void Simulation::step(JobSystem& jobs, float dt) {
     }
     if (!initialized_) initialize(jobs);
     MN_TRACE_ZONE(trace_, "sph.step");
+    if (dt < config_.timeStep.minStep) {
+        // A sliver (a caller's frame end just past the last step): the particles coast.
+        // An incompressible solve over it removes the density error within dt whatever
+        // dt is, so speeds ~ error h / dt (a 6e-11 s DFSPH step turned a dam break's
+        // 0.6 J into 3e11 J).
+        stageIntegrate(jobs, dt);
+        return;
+    }
     stageEmit(jobs);
     stageGrid(jobs);
     stageDensity(jobs);

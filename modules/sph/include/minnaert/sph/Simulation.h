@@ -65,7 +65,8 @@ public:
     // Needs a current neighbour grid; computes one if stale.
     float nextTimeStep(JobSystem& jobs, float maxDt);
     // One step of exactly dt [s] (dt > 0, finite). Throws SimulationError on
-    // non-finite state, naming step and particle.
+    // non-finite state, naming step and particle. A step shorter than timeStep.min
+    // only moves the particles with their velocities (no forces, no pressure solve).
     void step(JobSystem& jobs, float dt);
     // nextTimeStep then step; returns dt.
     float stepAdaptive(JobSystem& jobs, float maxDt);
