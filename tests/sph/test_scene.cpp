@@ -32,6 +32,9 @@ TEST_CASE("scene errors name the field and list valid names") {
     CHECK_THROWS_WITH_AS(test::sceneFromJson(R"({"spacing": -1})"), doctest::Contains("spacing"), ConfigError);
     CHECK_THROWS_AS(test::sceneFromJson(R"({"fluid": [{"shape": "box", "min": [0,0,0], "max": [0,1,1]}]})"),
                     ConfigError);
+    CHECK_THROWS_WITH_AS(test::sceneFromJson(R"({"solver": {"method": "wcsph", "gradientCorrection": true}})"),
+                         doctest::Contains("gradientCorrection"), ConfigError);
+    CHECK(test::sceneFromJson(R"({"solver": {"method": "dfsph", "gradientCorrection": true}})").solver.gradientCorrection);
 }
 
 TEST_CASE("drops are spawned at their time with their velocity") {

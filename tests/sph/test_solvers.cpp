@@ -45,14 +45,15 @@ std::string tankJson(const Tank& t) {
 
 // Mean pressure per lattice layer (by height), interior particles only.
 struct LayerStats {
-    double p = 0, y = 0;
-    int n = 0;
+    double p = 0, y = 0, n = 0;  // weighted by step length
 };
 
-}  // namespace
-
-TEST_CASE("hydrostatic tank: DFSPH layer pressures within 5 % of rho g depth, density error within tolerance") {
-    Tank tank;
+// The resting tank, settled 1 s and averaged 2 s: particle count, mass, no loss, the solver's
+// tolerance every step, no projection, mean speed < 2 cm/s; every layer below the top one
+// (depth > 2 s, bottom layer included) within `layerBound` of rho g depth and the slope
+// dp/d(depth) of the interior layers within `slopeBound` of rho g; the floor samples'
+// own pressure within 10 %.
+void checkTank(const Tank& tank, double layerBound, double slopeBound) {
     const float s = tank.spacing, tol = tank.tolerance;
     SceneConfig cfg = test::sceneFromJson(tankJson(tank));
     Simulation sim(cfg);
@@ -69,8 +70,13 @@ TEST_CASE("hydrostatic tank: DFSPH layer pressures within 5 % of rho g depth, de
     int projected = 0;
     double speedSum = 0;
     std::size_t speedN = 0;
-    for (int f = 0; f < 60; ++f) {
-        sim.advance(jobs, 1.0 / 30);
+    // Every step counts, weighted by its length: a frame's last steps are shorter (split
+    // before the frame end), and a shorter DFSPH step reads higher pressures (it removes the
+    // residual density error within dt): frame-end samples alone read up to 3 % high.
+    const double end = sim.time() + 2.0;
+    while (end - sim.time() > 1e-6) {
+        const double frameEnd = std::min(end, std::floor(sim.time() * 30 + 1e-6 + 1) / 30);
+        const float w = sim.stepAdaptive(jobs, float(frameEnd - sim.time()));
         worstSolverErr = std::max(worstSolverErr, sim.diagnostics().solverDensityError);
         projected += int(sim.diagnostics().projected);
         const ParticleView P = sim.view();
@@ -82,9 +88,9 @@ TEST_CASE("hydrostatic tank: DFSPH layer pressures within 5 % of rho g depth, de
         for (std::size_t b = 0; b < B.size(); ++b) {
             const Vec3f x = B.position[b];
             if (x.y > 0 || x.y < -s || std::abs(x.x) > 0.1f - 2 * s || std::abs(x.z) > 0.1f - 2 * s) continue;
-            floor.p += pb[b];
-            floor.y += surface - x.y;
-            ++floor.n;
+            floor.p += w * pb[b];
+            floor.y += w * (surface - x.y);
+            floor.n += w;
         }
         for (std::size_t i = 0; i < P.count; ++i) {
             const Vec3f x = P.position[i];
@@ -92,9 +98,9 @@ TEST_CASE("hydrostatic tank: DFSPH layer pressures within 5 % of rho g depth, de
             ++speedN;
             if (std::abs(x.x) > 0.1f - 2 * s || std::abs(x.z) > 0.1f - 2 * s) continue;  // away from side walls
             LayerStats& L = layers[int(std::floor((surface - x.y) / (2 * s)))];
-            L.p += P.pressure[i];
-            L.y += surface - x.y;
-            ++L.n;
+            L.p += w * P.pressure[i];
+            L.y += w * (surface - x.y);
+            L.n += w;
         }
     }
     const auto& d = sim.diagnostics();
@@ -106,19 +112,12 @@ TEST_CASE("hydrostatic tank: DFSPH layer pressures within 5 % of rho g depth, de
     CHECK(d.lost == 0);
     CHECK(worstSolverErr <= tol * 1.0001f);
     // The walls hold the fluid without putting it back by force (docs/SPH.md, wall
-    // constraints), and the tank is calm: mean speed measured 0.6-1.0 cm/s.
+    // constraints), and the tank is calm.
     CHECK(projected == 0);
     const double meanSpeed = speedSum / double(speedN);
     MESSAGE("mean speed " << meanSpeed << " m/s");
     CHECK(meanSpeed < 0.02);
-    // Every layer below the top one (depth > 2 s, bottom layer included) against
-    // rho g depth, and the least-squares slope dp/d(depth) of the interior layers.
-    // Measured (cubic, s = 2 cm, 1 s settled, 2 s averaged): layers -0.2..+4.1 %, slope
-    // +4.3 %; the top layer (free surface, particle deficiency) -4 %. The figure depends on
-    // the arrangement the tank settles into: a build that only summed the same terms in
-    // another order gave layers +0.1..+1.5 % and slope +1.6 %, and other max steps or
-    // viscosities give slopes of +1.4..+5.1 % (docs/SPH.md): a harmless change of summation
-    // order can move this figure by a few percent. The issue's 1 % is not reached.
+    // The top layer (free surface, particle deficiency) is left out.
     double sx = 0, sy = 0, sxx = 0, sxy = 0;
     int m = 0;
     for (auto& [k, L] : layers) {
@@ -126,7 +125,7 @@ TEST_CASE("hydrostatic tank: DFSPH layer pressures within 5 % of rho g depth, de
         const double expected = rho0 * g * depth;
         MESSAGE("layer " << k << " depth " << depth << " p " << p << " rho g d " << expected << " rel "
                          << (p - expected) / expected);
-        if (depth > 2 * s) CHECK(std::abs(p / expected - 1.0) < 0.05);
+        if (depth > 2 * s) CHECK(std::abs(p / expected - 1.0) < layerBound);
         if (depth > 3 * s && depth < 0.4 - 3 * s) {
             sx += depth; sy += p; sxx += depth * depth; sxy += depth * p; ++m;
         }
@@ -134,15 +133,37 @@ TEST_CASE("hydrostatic tank: DFSPH layer pressures within 5 % of rho g depth, de
     REQUIRE(m >= 4);
     const double slope = (m * sxy - sx * sy) / (m * sxx - sx * sx);
     MESSAGE("dp/ddepth " << slope << " rho g " << rho0 * g);
-    CHECK(std::abs(slope / (rho0 * g) - 1.0) < 0.05);
+    CHECK(std::abs(slope / (rho0 * g) - 1.0) < slopeBound);
     REQUIRE(floor.n > 0);
     const double floorDepth = floor.y / floor.n, floorP = floor.p / floor.n;
     MESSAGE("floor samples " << floor.n << " depth " << floorDepth << " p " << floorP << " rho g d "
                              << rho0 * g * floorDepth << " rel " << floorP / (rho0 * g * floorDepth) - 1
-                             << " projected (last steps) " << projected);
-    // The wall samples' own pressure (boundaryPressure) at the floor: measured -0.1 % (+6.2 %
-    // in the other arrangement above).
+                             << " projected " << projected);
+    // The wall samples' own pressure (boundaryPressure) at the floor.
     CHECK(std::abs(floorP / (rho0 * g * floorDepth) - 1.0) < 0.1);
+}
+
+}  // namespace
+
+// Figures (cubic, s = 2 cm, 0.4 m deep; docs/SPH.md, "Hydrostatic tank"). Six realisations
+// (max step 3-4.5 ms, viscosity 0.8-1.2 Pa s, through MN_SPH_TEST_OVERRIDES) were measured
+// for each; in one (max step 3 ms) the tank settles expanded, standing higher than N V0 / A,
+// and its layers read up to +7 % against that nominal surface, while its slope stays as
+// below.
+TEST_CASE("hydrostatic tank: DFSPH with gradient correction, layer pressures within 1 % of rho g depth") {
+    // Measured: layers -0.66..+0.39 %, slope +0.38 %, mean speed 1.3 cm/s, floor +1.2 %;
+    // four more realisations: layers -0.47..+0.64 %, slopes +0.27..+0.48 %, 1.3-1.8 cm/s.
+    Tank tank;
+    tank.extra = ", \"divergenceTolerance\": 0.01, \"gradientCorrection\": true";
+    checkTank(tank, 0.01, 0.01);
+}
+
+TEST_CASE("hydrostatic tank: DFSPH without gradient correction, layer pressures within 5 % of rho g depth") {
+    // Measured: layers -1.7..+2.5 %, slope +2.4 %, mean speed 0.6 cm/s, floor -2.3 %; four
+    // more realisations: layers -2.0..+2.5 %, slopes +2.1..+2.8 %. The slope follows the
+    // SPH gradient of the settled arrangement (sum_j V_j (y_i - y_j) dW_ij/dy = 0.988).
+    Tank tank;
+    checkTank(tank, 0.05, 0.05);
 }
 
 namespace {

@@ -36,6 +36,7 @@ SolverConfig readSolver(ConfigReader r) {
     s.warmStart = r.boolean("warmStart", s.warmStart);
     s.warmStartScale = float(r.number("warmStartScale", s.warmStartScale, {.min = 0.0, .max = 1.0}));
     s.wallPressure = r.boolean("wallPressure", s.wallPressure);
+    s.gradientCorrection = r.boolean("gradientCorrection", s.gradientCorrection);
     s.speedOfSound = float(r.number("speedOfSound", s.speedOfSound, {.min = 0, .max = 1e4}));
     s.taitExponent = float(r.number("taitExponent", s.taitExponent, {.min = 1, .max = 10}));
     s.clampNegativePressure = r.boolean("clampNegativePressure", s.clampNegativePressure);
@@ -45,6 +46,8 @@ SolverConfig readSolver(ConfigReader r) {
     s.supportFactor = float(r.number("supportFactor", s.supportFactor, {.min = 1.2, .max = 4}));
     s.reorderInterval = r.integer("reorderInterval", s.reorderInterval, {.min = 0, .max = 1e6});
     if (s.minIterations > s.maxIterations) r.fail("minIterations", "must not exceed maxIterations");
+    if (s.gradientCorrection && s.method != "dfsph")
+        r.fail("gradientCorrection", "is a DFSPH option (method \"dfsph\"), not for \"" + s.method + "\"");
     r.finish();
     return s;
 }

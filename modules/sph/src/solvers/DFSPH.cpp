@@ -213,6 +213,7 @@ public:
             });
             return 0;
         });
+        if (config_.gradientCorrection) correctGradients(ctx);
         if (config_.wallPressure) walls_.prepare(ctx, mass_, rho0_[kLiquid], minNeighbours);
     }
 
@@ -314,6 +315,107 @@ public:
     }
 
 private:
+    // Kernel-gradient correction (solver.gradientCorrection; Bonet & Lok 1999, eq. 27):
+    //   M_i = -sum_j V_j grad W_ij (x_i - x_j)^T - sum_b V_b grad W_ib (x_i - x_b)^T,
+    // which is I for an exact first moment; L_i = M_i^-1 makes sum_j V_j (f_j - f_i) L_i
+    // grad W_ij exact for linear f. Every fluid pair reads (L_i + L_j) grad W_ij / 2, in the
+    // rates and in the force
+    //   a_i = -sum_j m_j (kappa_i + kappa_j) (L_i + L_j)/2 grad W_ij
+    //         - sum_b psi_b (kappa_i L_i + kappa_b) grad W_ib,
+    // antisymmetric pair by pair (momentum conserved) with the projection symmetric; the
+    // wall pairs read L_i grad W_ib where kappa_i acts and the plain grad W_ib where the wall
+    // sample's kappa_b does (WallConstraints' own rows are uncorrected). D_i is the same
+    // formula in the corrected gradients.
+    // Where M_i is far from I (free surface, sparse neighbourhoods) L_i fades to I:
+    // L = I + w (M^-1 - I), w = 1 for max |M - I| <= 0.1, 0 from 0.3 on (a fade from 0.02
+    // to 0.06 calmed the resting tank, 0.8 against 1.3 cm/s, but left its slope at +1.4 %).
+    // Not energy-conserving: the corrected force is not the gradient of the density it
+    // constrains, and with the hydrostatic stiffness behind it it pumps energy into a
+    // low-viscosity flow (docs/SPH.md: resting_tank.json at water viscosity).
+    void correctGradients(ForceContext& ctx) {
+        const ParticleView P = ctx.particles;
+        const BoundaryParticles& B = ctx.container.boundary();
+        const std::size_t n = P.count;
+        L_.resize(6 * n);
+        if (bgu_.size() < bg_.size()) bgu_.resize(bg_.size());
+        ctx.jobs.parallelFor("sph.dfsph.correction", n, 512, [&](IndexRange r, unsigned) {
+            for (std::size_t i = r.begin; i < r.end; ++i) {
+                const Vec3f xi = P.position[i];
+                const auto list = ctx.neighbours.of(i);
+                const float* gx = gx_.data() + off_[i];
+                const float* gy = gy_.data() + off_[i];
+                const float* gz = gz_.data() + off_[i];
+                double M[6] = {};  // xx xy xz yy yz zz
+                auto add = [&](Vec3f w, Vec3f d, float V) {
+                    M[0] -= V * w.x * d.x; M[1] -= V * w.x * d.y; M[2] -= V * w.x * d.z;
+                    M[3] -= V * w.y * d.y; M[4] -= V * w.y * d.z; M[5] -= V * w.z * d.z;
+                };
+                for (std::size_t t = 0; t < list.size(); ++t) {
+                    const std::uint32_t j = list[t];
+                    add({gx[t], gy[t], gz[t]}, xi - P.position[j], mass_[P.phase[j]] / P.density[j]);
+                }
+                const auto blist = ctx.boundaryNeighbours.of(i);
+                const Vec3f* bg = bg_.data() + boff_[i];
+                for (std::size_t t = 0; t < blist.size(); ++t)
+                    add(bg[t], xi - B.position[blist[t]], B.volume[blist[t]]);
+                float* L = L_.data() + 6 * i;
+                const double dev = std::max({std::abs(M[0] - 1), std::abs(M[3] - 1), std::abs(M[5] - 1),
+                                             std::abs(M[1]), std::abs(M[2]), std::abs(M[4])});
+                const double w = std::clamp((0.3 - dev) / 0.2, 0.0, 1.0);
+                const double I[6] = {1, 0, 0, 1, 0, 1};
+                double inv[6] = {1, 0, 0, 1, 0, 1};
+                if (w > 0) {
+                    // Symmetric 3x3 inverse by cofactors (entries within 0.3 of I: M is
+                    // diagonally dominant, so invertible).
+                    const double c0 = M[3] * M[5] - M[4] * M[4], c1 = M[2] * M[4] - M[1] * M[5],
+                                 c2 = M[1] * M[4] - M[2] * M[3];
+                    const double det = M[0] * c0 + M[1] * c1 + M[2] * c2;
+                    inv[0] = c0 / det; inv[1] = c1 / det; inv[2] = c2 / det;
+                    inv[3] = (M[0] * M[5] - M[2] * M[2]) / det;
+                    inv[4] = (M[1] * M[2] - M[0] * M[4]) / det;
+                    inv[5] = (M[0] * M[3] - M[1] * M[1]) / det;
+                }
+                for (int k = 0; k < 6; ++k) L[k] = float(I[k] + w * (inv[k] - I[k]));
+            }
+        });
+        auto apply = [](const float* L, Vec3f v) {
+            return Vec3f{L[0] * v.x + L[1] * v.y + L[2] * v.z, L[1] * v.x + L[3] * v.y + L[4] * v.z,
+                         L[2] * v.x + L[4] * v.y + L[5] * v.z};
+        };
+        const float mirror = mirror_;
+        ctx.jobs.parallelFor("sph.dfsph.correction.pairs", n, 512, [&](IndexRange r, unsigned) {
+            for (std::size_t i = r.begin; i < r.end; ++i) {
+                const float* Li = L_.data() + 6 * i;
+                const float rho0i = rho0_[P.phase[i]];
+                const auto list = ctx.neighbours.of(i);
+                float* gx = gx_.data() + off_[i];
+                float* gy = gy_.data() + off_[i];
+                float* gz = gz_.data() + off_[i];
+                Vec3f G{}, Gb{};
+                float Sum = 0;
+                for (std::size_t t = 0; t < list.size(); ++t) {
+                    const std::uint32_t j = list[t];
+                    const Vec3f w{gx[t], gy[t], gz[t]};
+                    const Vec3f a = (apply(Li, w) + apply(L_.data() + 6 * j, w)) * 0.5f;
+                    gx[t] = a.x; gy[t] = a.y; gz[t] = a.z;
+                    const float mj = mass_[P.phase[j]];
+                    G += a * mj;
+                    Sum += mj * dot(a, a);
+                }
+                const auto blist = ctx.boundaryNeighbours.of(i);
+                Vec3f* bg = bg_.data() + boff_[i];
+                Vec3f* bgu = bgu_.data() + boff_[i];
+                for (std::size_t t = 0; t < blist.size(); ++t) {
+                    bgu[t] = bg[t];
+                    bg[t] = apply(Li, bg[t]);
+                    Gb += bg[t] * (rho0i * B.volume[blist[t]]);
+                }
+                const float D = dot(G + Gb, G + Gb * mirror) + mass_[P.phase[i]] * Sum;
+                invD_[i] = D > 1e-20f ? 1.0f / D : 0.0f;
+            }
+        });
+    }
+
     void loadPhases(const ForceContext& ctx) {
         for (std::size_t p = 0; p < kPhaseCount; ++p) {
             mass_[p] = ctx.phases.phase[p].particleMass;
@@ -419,6 +521,12 @@ private:
     // the wall term is sum_b psi_b (s_i + sB_b) grad W_ib. With `accumulate`, also
     // kappa_i += s_i (kappa is not read here).
     void velocityChange(ForceContext& ctx, const float* s, const float* sB, float dt, float* accumulate) {
+        if (config_.gradientCorrection) velocityChange<true>(ctx, s, sB, dt, accumulate);
+        else velocityChange<false>(ctx, s, sB, dt, accumulate);
+    }
+    // kCorrect: the wall's sB term reads the uncorrected grad W_ib (bgu_); see correctGradients.
+    template <bool kCorrect>
+    void velocityChange(ForceContext& ctx, const float* s, const float* sB, float dt, float* accumulate) {
         const ParticleView P = ctx.particles;
         const BoundaryParticles& B = ctx.container.boundary();
         withMass([&](auto uniformTag) {
@@ -468,9 +576,17 @@ private:
                     const Vec3f* __restrict bg = bg_.data() + boff_[i];
                     if (sB) {
                         const float rho0i = rho0_[P.phase[i]], sim = si * mirror_;
-                        for (std::size_t t = 0; t < blist.size(); ++t) {
-                            const std::uint32_t b = blist[t];
-                            a += bg[t] * (rho0i * B.volume[b] * (sim + sB[b]));
+                        if constexpr (kCorrect) {
+                            const Vec3f* __restrict bgu = bgu_.data() + boff_[i];
+                            for (std::size_t t = 0; t < blist.size(); ++t) {
+                                const float psi = rho0i * B.volume[blist[t]];
+                                a += bg[t] * (psi * sim) + bgu[t] * (psi * sB[blist[t]]);
+                            }
+                        } else {
+                            for (std::size_t t = 0; t < blist.size(); ++t) {
+                                const std::uint32_t b = blist[t];
+                                a += bg[t] * (rho0i * B.volume[b] * (sim + sB[b]));
+                            }
                         }
                     } else if (si != 0) {
                         const float psiS = rho0_[P.phase[i]] * si * mirror_;
@@ -522,6 +638,10 @@ private:
     // set in prepare(): positions only move in integration, so every pass reuses them.
     std::vector<std::size_t> off_, boff_;
     std::vector<float> gx_, gy_, gz_;
+    // Gradient correction only: L_i (6 floats, symmetric) and the uncorrected grad W_ib
+    // (gx_.. then hold (L_i + L_j) grad W_ij / 2, bg_ L_i grad W_ib).
+    std::vector<float> L_;
+    std::vector<Vec3f> bgu_;
     std::vector<Vec3f> bg_;
     // Boundary pressure term kappa_i psi_b grad W (no mirrored kappa_b; 2 was tried:
     // less wall penetration but 33 % too high hydrostatic pressure and more noise).
