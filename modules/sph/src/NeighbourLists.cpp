@@ -1,4 +1,5 @@
 #include "minnaert/sph/NeighbourLists.h"
+#include "Simd.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,9 +8,6 @@
 #include <limits>
 #include <numeric>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 namespace mn::sph {
 
@@ -75,7 +73,7 @@ inline float rowGap2(const Row& row, Vec3f p, float slack) {
 // the usual case of a short step (branch mispredictions cost more than the tests).
 template <bool kStrict>
 inline std::uint32_t advanceTo(const float* X, std::uint32_t a, std::uint32_t end, float x) {
-#if defined(__SSE2__)
+#if MN_SPH_SSE2
     const __m128 v = _mm_set1_ps(x);
     for (;;) {
         const __m128 q0 = _mm_loadu_ps(X + a), q1 = _mm_loadu_ps(X + a + 4);
@@ -100,7 +98,7 @@ template <bool kDist, bool kSelf>
 inline std::uint32_t testRange(const float* X, const float* Y, const float* Z, const std::uint32_t* S,
                                std::uint32_t lo, std::uint32_t hi, std::uint32_t self, Vec3f p, float r2,
                                std::uint32_t* out, float* out2, std::uint32_t cnt) {
-#if defined(__SSE2__)
+#if MN_SPH_SSE2
     const __m128 px = _mm_set1_ps(p.x), py = _mm_set1_ps(p.y), pz = _mm_set1_ps(p.z), rr = _mm_set1_ps(r2);
     auto group = [&](std::uint32_t k, unsigned keep) {
         const __m128 dx = _mm_sub_ps(_mm_loadu_ps(X + k), px);
@@ -142,7 +140,7 @@ template <int Q, bool kSelf>
 inline void testRangeBlock(const float* X, const float* Y, const float* Z, const std::uint32_t* S, std::uint32_t lo,
                            std::uint32_t hi, std::uint32_t self0, const Vec3f* p, float r2, std::uint32_t* const* out,
                            float* const* out2, std::uint32_t* cnt) {
-#if defined(__SSE2__)
+#if MN_SPH_SSE2
     const __m128 rr = _mm_set1_ps(r2);
     __m128 px[Q], py[Q], pz[Q];
     for (int q = 0; q < Q; ++q) {

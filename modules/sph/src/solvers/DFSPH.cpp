@@ -33,18 +33,16 @@
 #include <type_traits>
 #include <vector>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 #include "minnaert/sph/PressureSolver.h"
+#include "Simd.h"
 #include "solvers/WallConstraints.h"
 
 namespace mn::sph {
 
 namespace {
 
-#if defined(__SSE2__)
+#if MN_SPH_SSE2
 // All-ones in lanes [0, k), zero above (k in 1..4).
 inline __m128 laneMask(std::size_t k) {
     alignas(16) static constexpr std::uint32_t bits[8] = {~0u, ~0u, ~0u, ~0u, 0u, 0u, 0u};
@@ -137,7 +135,7 @@ public:
                     float* __restrict gz = gz_.data() + off_[i];
                     Vec3f G{}, Gb{};
                     float Sum = 0;  // sum_j m_j |grad W_ij|^2
-#if defined(__SSE2__)
+#if MN_SPH_SSE2
                     {
                         const __m128 xx = _mm_set1_ps(xi.x), xy = _mm_set1_ps(xi.y), xz = _mm_set1_ps(xi.z);
                         __m128 Gx = _mm_setzero_ps(), Gy = _mm_setzero_ps(), Gz = _mm_setzero_ps(), S4 = _mm_setzero_ps();
@@ -474,7 +472,7 @@ private:
         const float* __restrict gz = gz_.data() + off_[i];
         const auto list = ctx.neighbours.of(i);
         float rate;
-#if defined(__SSE2__)
+#if MN_SPH_SSE2
         {
             const __m128 vix = _mm_set1_ps(vi.x), viy = _mm_set1_ps(vi.y), viz = _mm_set1_ps(vi.z);
             __m128 acc = _mm_setzero_ps();
@@ -541,7 +539,7 @@ private:
                     const auto list = ctx.neighbours.of(i);
                     Vec3f a;
                     // Pairs with s_i + s_j = 0 add exact zeros, so no test.
-#if defined(__SSE2__)
+#if MN_SPH_SSE2
                     {
                         const __m128 si4 = _mm_set1_ps(si);
                         __m128 ax = _mm_setzero_ps(), ay = _mm_setzero_ps(), az = _mm_setzero_ps();
