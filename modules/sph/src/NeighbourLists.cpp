@@ -1,5 +1,4 @@
 #include "minnaert/sph/NeighbourLists.h"
-#include "Simd.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +7,7 @@
 #include <limits>
 #include <numeric>
 
+#include "Simd.h"
 
 namespace mn::sph {
 

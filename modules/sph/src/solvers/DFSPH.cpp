@@ -33,7 +33,6 @@
 #include <type_traits>
 #include <vector>
 
-
 #include "minnaert/sph/PressureSolver.h"
 #include "Simd.h"
 #include "solvers/WallConstraints.h"
