@@ -287,6 +287,26 @@ TEST_CASE("a sliver of a step (below timeStep.min) does not kick the incompressi
     CHECK(sim.diagnostics().lost == 0);
 }
 
+TEST_CASE("particles collapsed onto each other stop the run with a message, not n^2 memory") {
+    Simulation sim(test::sceneFromJson(sloshJson("wcsph")));
+    SerialJobSystem jobs;
+    sim.initialize(jobs);
+    sim.step(jobs, 1e-4f);
+    const ParticleView P = sim.view();
+    REQUIRE(P.count > sim.neighbours().limit);  // all within h of each other: more than the limit
+    for (std::size_t i = 0; i < P.count; ++i) P.position[i] = Vec3f{-0.1f, 0.05f, 0.0f} + Vec3f{0, 0, 1e-6f} * float(i % 7);
+    try {
+        sim.step(jobs, 1e-4f);
+        FAIL("no exception");
+    } catch (const SimulationError& e) {
+        const std::string m = e.what();
+        CHECK(m.find("neighbours") != std::string::npos);
+        CHECK(m.find("blown up") != std::string::npos);
+    }
+    const NeighbourLists& L = sim.neighbours();
+    CHECK(L.stride <= L.limit);  // the lists never grew past the limit
+}
+
 TEST_CASE("non-finite state stops with a message naming the step and the particle") {
     Simulation sim(test::sceneFromJson(sloshJson("wcsph")));
     SerialJobSystem jobs;

@@ -301,8 +301,15 @@ void buildFluidNeighbours(JobSystem& jobs, const NeighbourGrid& grid, const std:
                 return localMax;
             },
             [](std::uint32_t a, std::uint32_t b) { return std::max(a, b); });
+        out.overflow = 0;
         if (needed <= stride) break;
-        out.stride = needed + needed / 4 + 4;  // grow and rebuild: never drop a neighbour
+        if (out.limit > 0 && needed > out.limit) {
+            out.overflow = needed;  // reported by the caller; the lists stay cut at the stride
+            break;
+        }
+        // Grow and rebuild: never drop a neighbour.
+        out.stride = needed + needed / 4 + 4;
+        if (out.limit > 0) out.stride = std::min(out.stride, out.limit);
     }
 }
 

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <sstream>
 #include <type_traits>
 
@@ -274,7 +275,21 @@ void Simulation::stageGrid(JobSystem& jobs) {
     const ParticleView P = view();
     if (!gridFresh_) grid_.build(jobs, std::span<const Vec3f>(P.position, P.count), kernels_.supportRadius);
     gridFresh_ = false;
+    // 8 rest neighbourhoods (4/3 pi (h/s)^3 each) at most: more means the particles have
+    // collapsed onto each other, and the lists would take n^2 memory (a diverged DFSPH
+    // dam break took 24 GB before the kernel stopped it).
+    const float rest = 4.0f / 3.0f * std::numbers::pi_v<float> * std::pow(kernels_.supportRadius / config_.spacing, 3.0f);
+    fluidNb_.limit = std::uint32_t(8.0f * rest) + 64;
     buildFluidNeighbours(jobs, grid_, P.phase, config_.phases, kernels_.supportRadius, fluidNb_);
+    if (fluidNb_.overflow > 0) {
+        std::ostringstream s;
+        s << "sph: step " << steps_ << " (t = " << time_ << " s, time step chosen by " << diag_.dtLimit
+          << "): a particle has " << fluidNb_.overflow << " neighbours within h = "
+          << kernels_.supportRadius << " m, more than 8 rest neighbourhoods (" << fluidNb_.limit
+          << "): the particles have collapsed onto each other, the run has blown up (solver "
+          << solver_->name() << "; a smaller timeStep.max or solver.relaxation may hold it)";
+        throw SimulationError(s.str());
+    }
     localScratch_.resize(P.count);
     const RigidTransform& T = container_.transform();
     jobs.parallelFor("sph.grid.toLocal", P.count, 8192, [&](IndexRange r, unsigned) {

@@ -17,7 +17,7 @@
 // Boundary queries skip cells with no boundary point in their stencil and find
 // each row's window by binary search.
 // The stride grows when a particle has more neighbours than it (rebuild), so
-// nothing is ever dropped.
+// nothing is ever dropped (up to `limit`, see NeighbourLists).
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -31,6 +31,13 @@ namespace mn::sph {
 
 struct NeighbourLists {
     std::uint32_t stride = 0;
+    // Fluid lists: the stride grows to any count unless `limit` (0: none) is set; past it
+    // the build stops growing, the lists are cut at the stride, and `overflow` holds the
+    // largest count found (0 when nothing was cut). A count far beyond a rest
+    // neighbourhood only happens when particles collapse onto each other (a blown-up
+    // run), and would otherwise take n^2 memory.
+    std::uint32_t limit = 0;
+    std::uint32_t overflow = 0;
     std::vector<std::uint32_t> counts;   // per particle
     std::vector<std::uint32_t> indices;  // particle i's list at [i*stride, i*stride+counts[i])
     // Fluid lists only: |x_i - x_j|^2 [m^2] of each entry (same layout as indices,
