@@ -43,6 +43,11 @@ void Simulation::setup() {
     table_ = &world_->addTable(kParticleTable);
     cols_ = registerParticleColumns(*table_);
     kernels_ = Kernels(config_.kernel, config_.supportRadius());
+    // Fluid lists hold 8 rest neighbourhoods (4/3 pi (h/s)^3 each) at most: more means the
+    // particles have collapsed onto each other, and the lists would take n^2 memory (a
+    // diverged DFSPH dam break took 24 GB before the kernel stopped it); stageGrid reports it.
+    const float rest = 4.0f / 3.0f * std::numbers::pi_v<float> * std::pow(kernels_.supportRadius / config_.spacing, 3.0f);
+    fluidNb_.limit = std::uint32_t(8.0f * rest) + 64;
     solver_ = makePressureSolver(config_.solver);
     for (const ForceSpec& f : config_.forces) forces_.push_back(makeForce(f));
 }
@@ -275,11 +280,6 @@ void Simulation::stageGrid(JobSystem& jobs) {
     const ParticleView P = view();
     if (!gridFresh_) grid_.build(jobs, std::span<const Vec3f>(P.position, P.count), kernels_.supportRadius);
     gridFresh_ = false;
-    // 8 rest neighbourhoods (4/3 pi (h/s)^3 each) at most: more means the particles have
-    // collapsed onto each other, and the lists would take n^2 memory (a diverged DFSPH
-    // dam break took 24 GB before the kernel stopped it).
-    const float rest = 4.0f / 3.0f * std::numbers::pi_v<float> * std::pow(kernels_.supportRadius / config_.spacing, 3.0f);
-    fluidNb_.limit = std::uint32_t(8.0f * rest) + 64;
     buildFluidNeighbours(jobs, grid_, P.phase, config_.phases, kernels_.supportRadius, fluidNb_);
     if (fluidNb_.overflow > 0) {
         std::ostringstream s;
