@@ -35,6 +35,9 @@ TEST_CASE("scene errors name the field and list valid names") {
     CHECK_THROWS_WITH_AS(test::sceneFromJson(R"({"solver": {"method": "wcsph", "gradientCorrection": true}})"),
                          doctest::Contains("gradientCorrection"), ConfigError);
     CHECK(test::sceneFromJson(R"({"solver": {"method": "dfsph", "gradientCorrection": true}})").solver.gradientCorrection);
+    CHECK(test::sceneFromJson(R"({"solver": {"method": "dfsph", "gradientCorrection": true}})").solver.gradientSmoothing);
+    CHECK_FALSE(test::sceneFromJson(R"({"solver": {"method": "dfsph", "gradientCorrection": true, "gradientSmoothing": false}})")
+                    .solver.gradientSmoothing);
 }
 
 TEST_CASE("drops are spawned at their time with their velocity") {

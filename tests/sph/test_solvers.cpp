@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <vector>
 #include <cstdlib>
 
 #include "SphTestUtil.h"
@@ -150,12 +151,54 @@ void checkTank(const Tank& tank, double layerBound, double slopeBound) {
 // for each; in one (max step 3 ms) the tank settles expanded, standing higher than N V0 / A,
 // and its layers read up to +7 % against that nominal surface, while its slope stays as
 // below.
-TEST_CASE("hydrostatic tank: DFSPH with gradient correction, layer pressures within 1 % of rho g depth") {
+TEST_CASE("hydrostatic tank: DFSPH with local gradient correction, layer pressures within 1 % of rho g depth") {
     // Measured: layers -0.66..+0.39 %, slope +0.38 %, mean speed 1.3 cm/s, floor +1.2 %;
     // four more realisations: layers -0.47..+0.64 %, slopes +0.27..+0.48 %, 1.3-1.8 cm/s.
     Tank tank;
-    tank.extra = ", \"divergenceTolerance\": 0.01, \"gradientCorrection\": true";
+    tank.extra = ", \"divergenceTolerance\": 0.01, \"gradientCorrection\": true, \"gradientSmoothing\": false";
     checkTank(tank, 0.01, 0.01);
+}
+
+TEST_CASE("hydrostatic tank: DFSPH with smoothed gradient correction, slope within 1.5 %, layers within 3 %") {
+    // Measured: slope +0.89 %, layers -1.9..+0.7 % (the second layer below the top is the
+    // low one in every realisation), mean speed 0.67 cm/s, floor -0.7 %; four more
+    // realisations: slopes +0.61..+1.19 %, layers -2.2..+0.95 %, 0.61-0.75 cm/s.
+    Tank tank;
+    tank.extra = ", \"divergenceTolerance\": 0.01, \"gradientCorrection\": true";
+    checkTank(tank, 0.03, 0.015);
+}
+
+namespace {
+// Kinetic energy [J] of the test tank at water's viscosity after each of `marks` [s]
+// (from rest), DFSPH with the gradient correction, L_i local or smoothed.
+std::vector<double> waterTankEnergy(bool smoothing, std::initializer_list<double> marks) {
+    Tank tank;
+    tank.viscosity = 1.0e-3f;
+    tank.extra = std::string(", \"divergenceTolerance\": 0.01, \"gradientCorrection\": true, \"gradientSmoothing\": ") +
+                 (smoothing ? "true" : "false");
+    Simulation sim(test::sceneFromJson(tankJson(tank)));
+    TbbJobSystem jobs(2);
+    sim.initialize(jobs);
+    std::vector<double> ke;
+    for (const double t : marks) {
+        while (t - sim.time() > 1e-6) sim.advance(jobs, std::min(1.0 / 30, t - sim.time()));
+        ke.push_back(sim.diagnostics().kineticEnergy);
+    }
+    return ke;
+}
+}  // namespace
+
+TEST_CASE("gradient correction at water's viscosity: the smoothed L lets the tank calm, the local L_i pumps energy in") {
+    // Measured (2000 particles, 1e-3 Pa s): smoothed 0.039, 0.028 J at 0.37, 1.48 s; local
+    // 0.033, 0.090 J.
+    const std::vector<double> smoothed = waterTankEnergy(true, {0.37, 1.48});
+    const std::vector<double> local = waterTankEnergy(false, {0.37, 1.48});
+    MESSAGE("kinetic energy smoothed " << smoothed[0] << " -> " << smoothed[1] << " J, local " << local[0] << " -> "
+                                       << local[1] << " J");
+    CHECK(smoothed[1] < smoothed[0]);
+    // What the smoothing is for: the local form gains energy in the same tank (this check
+    // shows the scene tells the two apart).
+    CHECK(local[1] > 1.5 * local[0]);
 }
 
 TEST_CASE("hydrostatic tank: DFSPH without gradient correction, layer pressures within 5 % of rho g depth") {

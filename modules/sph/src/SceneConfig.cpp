@@ -37,6 +37,7 @@ SolverConfig readSolver(ConfigReader r) {
     s.warmStartScale = float(r.number("warmStartScale", s.warmStartScale, {.min = 0.0, .max = 1.0}));
     s.wallPressure = r.boolean("wallPressure", s.wallPressure);
     s.gradientCorrection = r.boolean("gradientCorrection", s.gradientCorrection);
+    s.gradientSmoothing = r.boolean("gradientSmoothing", s.gradientSmoothing);
     s.speedOfSound = float(r.number("speedOfSound", s.speedOfSound, {.min = 0, .max = 1e4}));
     s.taitExponent = float(r.number("taitExponent", s.taitExponent, {.min = 1, .max = 10}));
     s.clampNegativePressure = r.boolean("clampNegativePressure", s.clampNegativePressure);

@@ -326,14 +326,20 @@ private:
     // Where M_i is far from I (free surface, sparse neighbourhoods) L_i fades to I:
     // L = I + w (M^-1 - I), w = 1 for max |M - I| <= 0.1, 0 from 0.3 on (a fade from 0.02
     // to 0.06 calmed the resting tank, 0.8 against 1.3 cm/s, but left its slope at +1.4 %).
-    // Not energy-conserving: the corrected force is not the gradient of the density it
-    // constrains, and with the hydrostatic stiffness behind it it pumps energy into a
-    // low-viscosity flow (docs/SPH.md: resting_tank.json at water viscosity).
+    // Neither form is energy-conserving (the corrected force is not the gradient of the
+    // density it constrains). The local L_i pumps energy into a low-viscosity flow: the
+    // hydrostatic stiffness behind it turns the particle-to-particle spread of L into work
+    // (docs/SPH.md: resting_tank.json at water viscosity). gradientSmoothing (default)
+    // replaces L_i by the average of L over i and its neighbours, weighted by their fade w
+    // (w = 0 everywhere around: L_i kept); that spread gone, the tank's energy decays as
+    // uncorrected, at the price of the first moment's exactness (slope +0.7..+1.1 % where
+    // local L_i gives +0.3..+0.5 %).
     void correctGradients(ForceContext& ctx) {
         const ParticleView P = ctx.particles;
         const BoundaryParticles& B = ctx.container.boundary();
         const std::size_t n = P.count;
         L_.resize(6 * n);
+        fade_.resize(n);
         if (bgu_.size() < bg_.size()) bgu_.resize(bg_.size());
         ctx.jobs.parallelFor("sph.dfsph.correction", n, 512, [&](IndexRange r, unsigned) {
             for (std::size_t i = r.begin; i < r.end; ++i) {
@@ -359,6 +365,7 @@ private:
                 const double dev = std::max({std::abs(M[0] - 1), std::abs(M[3] - 1), std::abs(M[5] - 1),
                                              std::abs(M[1]), std::abs(M[2]), std::abs(M[4])});
                 const double w = std::clamp((0.3 - dev) / 0.2, 0.0, 1.0);
+                fade_[i] = float(w);
                 const double I[6] = {1, 0, 0, 1, 0, 1};
                 double inv[6] = {1, 0, 0, 1, 0, 1};
                 if (w > 0) {
@@ -375,6 +382,21 @@ private:
                 for (int k = 0; k < 6; ++k) L[k] = float(I[k] + w * (inv[k] - I[k]));
             }
         });
+        if (config_.gradientSmoothing) {
+            Ls_.resize(6 * n);
+            ctx.jobs.parallelFor("sph.dfsph.correction.smooth", n, 512, [&](IndexRange r, unsigned) {
+                for (std::size_t i = r.begin; i < r.end; ++i) {
+                    double acc[6], sum = fade_[i];
+                    for (int k = 0; k < 6; ++k) acc[k] = double(fade_[i]) * L_[6 * i + k];
+                    for (const std::uint32_t j : ctx.neighbours.of(i)) {
+                        sum += fade_[j];
+                        for (int k = 0; k < 6; ++k) acc[k] += double(fade_[j]) * L_[6 * j + k];
+                    }
+                    for (int k = 0; k < 6; ++k) Ls_[6 * i + k] = sum > 0 ? float(acc[k] / sum) : L_[6 * i + k];
+                }
+            });
+            L_.swap(Ls_);
+        }
         auto apply = [](const float* L, Vec3f v) {
             return Vec3f{L[0] * v.x + L[1] * v.y + L[2] * v.z, L[1] * v.x + L[3] * v.y + L[4] * v.z,
                          L[2] * v.x + L[4] * v.y + L[5] * v.z};
@@ -635,9 +657,10 @@ private:
     // set in prepare(): positions only move in integration, so every pass reuses them.
     std::vector<std::size_t> off_, boff_;
     std::vector<float> gx_, gy_, gz_;
-    // Gradient correction only: L_i (6 floats, symmetric) and the uncorrected grad W_ib
+    // Gradient correction only: L_i (6 floats, symmetric; Ls_ the smoothing's scratch), its
+    // fade w_i, and the uncorrected grad W_ib
     // (gx_.. then hold (L_i + L_j) grad W_ij / 2, bg_ L_i grad W_ib).
-    std::vector<float> L_;
+    std::vector<float> L_, Ls_, fade_;
     std::vector<Vec3f> bgu_;
     std::vector<Vec3f> bg_;
     // Boundary pressure term kappa_i psi_b grad W (no mirrored kappa_b; 2 was tried:

@@ -42,6 +42,7 @@ struct SolverConfig {
     float warmStartScale = 0.5f;         // DFSPH: share of last step's stiffness kept (density solve)
     bool wallPressure = true;            // DFSPH: wall samples carry their own pressure (WallConstraints.h)
     bool gradientCorrection = false;     // DFSPH: kernel-gradient correction of the pressure terms
+    bool gradientSmoothing = true;       // with it: L averaged over the neighbourhood (energy-safe)
     float speedOfSound = 0;              // WCSPH/Tait [m/s]; 0 = 10 sqrt(2 g H) from the scene
     float taitExponent = 7.0f;           // gamma
     bool clampNegativePressure = true;   // WCSPH: p = max(p, 0) (no tensile instability)
