@@ -332,7 +332,7 @@ private:
     // (docs/SPH.md: resting_tank.json at water viscosity). gradientSmoothing (default)
     // replaces L_i by the average of L over i and its neighbours, weighted by their fade w
     // (w = 0 everywhere around: L_i kept); that spread gone, the tank's energy decays as
-    // uncorrected, at the price of the first moment's exactness (slope +0.7..+1.1 % where
+    // uncorrected, at the price of the first moment's exactness (slope +0.6..+1.2 % where
     // local L_i gives +0.3..+0.5 %).
     void correctGradients(ForceContext& ctx) {
         const ParticleView P = ctx.particles;
