@@ -33,6 +33,8 @@
 #include <type_traits>
 #include <vector>
 
+#include <Eigen/LU>
+
 #include "minnaert/sph/PressureSolver.h"
 #include "Simd.h"
 #include "solvers/WallConstraints.h"
@@ -83,6 +85,14 @@ inline void forEachGroup(std::span<const std::uint32_t> list, Group&& group) {
         tailFill(list, t, j);
         group(t, j, m - t);
     }
+}
+
+// 1 / D_i, the Jacobi diagonal of particle i from G = sum_j m_j grad W_ij, Gb = sum_b psi_b
+// grad W_ib and Sum = sum_j m_j |grad W_ij|^2: the rate row (G + Gb) times the velocity
+// column (G + mirror Gb), plus m_i Sum (0 where D vanishes).
+inline float inverseDiagonal(Vec3f G, Vec3f Gb, float Sum, float mi, float mirror) {
+    const float D = dot(G + Gb, G + Gb * mirror) + mi * Sum;
+    return D > 1e-20f ? 1.0f / D : 0.0f;
 }
 
 struct ErrSum {
@@ -202,9 +212,7 @@ public:
                         bg[t] = K.gradW(d, length(d));
                         Gb += bg[t] * (rho0i * B.volume[b]);
                     }
-                    // Rate row (G + Gb) times velocity column (G + mirror Gb).
-                    const float D = dot(G + Gb, G + Gb * mirror) + mass_[P.phase[i]] * Sum;
-                    invD_[i] = D > 1e-20f ? 1.0f / D : 0.0f;
+                    invD_[i] = inverseDiagonal(G, Gb, Sum, mass_[P.phase[i]], mirror);
                     full_[i] = m + blist.size() >= minNeighbours;
                 }
             });
@@ -369,15 +377,12 @@ private:
                 const double I[6] = {1, 0, 0, 1, 0, 1};
                 double inv[6] = {1, 0, 0, 1, 0, 1};
                 if (w > 0) {
-                    // Symmetric 3x3 inverse by cofactors (entries within 0.3 of I: M is
-                    // diagonally dominant, so invertible).
-                    const double c0 = M[3] * M[5] - M[4] * M[4], c1 = M[2] * M[4] - M[1] * M[5],
-                                 c2 = M[1] * M[4] - M[2] * M[3];
-                    const double det = M[0] * c0 + M[1] * c1 + M[2] * c2;
-                    inv[0] = c0 / det; inv[1] = c1 / det; inv[2] = c2 / det;
-                    inv[3] = (M[0] * M[5] - M[2] * M[2]) / det;
-                    inv[4] = (M[1] * M[2] - M[0] * M[4]) / det;
-                    inv[5] = (M[0] * M[3] - M[1] * M[1]) / det;
+                    // Entries within 0.3 of I: M is diagonally dominant, so invertible.
+                    Eigen::Matrix3d Mm;
+                    Mm << M[0], M[1], M[2], M[1], M[3], M[4], M[2], M[4], M[5];
+                    const Eigen::Matrix3d Mi = Mm.inverse();
+                    const double sym[6] = {Mi(0, 0), Mi(0, 1), Mi(0, 2), Mi(1, 1), Mi(1, 2), Mi(2, 2)};
+                    std::copy(sym, sym + 6, inv);
                 }
                 for (int k = 0; k < 6; ++k) L[k] = float(I[k] + w * (inv[k] - I[k]));
             }
@@ -429,8 +434,7 @@ private:
                     bg[t] = apply(Li, bg[t]);
                     Gb += bg[t] * (rho0i * B.volume[blist[t]]);
                 }
-                const float D = dot(G + Gb, G + Gb * mirror) + mass_[P.phase[i]] * Sum;
-                invD_[i] = D > 1e-20f ? 1.0f / D : 0.0f;
+                invD_[i] = inverseDiagonal(G, Gb, Sum, mass_[P.phase[i]], mirror);
             }
         });
     }
