@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <random>
 #include <set>
 
@@ -55,17 +56,21 @@ TEST_CASE("grid: neighbour lists equal a brute-force search, on 1 and 2 threads"
     g1.build(serial, pts, h);
     g2.build(two, pts, h);
     CHECK(std::equal(g1.sortedIndices().begin(), g1.sortedIndices().end(), g2.sortedIndices().begin()));
-    NeighbourLists a, b;
-    buildFluidNeighbours(serial, g1, phase.data(), phases, h, a);
-    buildFluidNeighbours(two, g2, phase.data(), phases, h, b);
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-        std::set<std::uint32_t> brute;
-        for (std::size_t j = 0; j < pts.size(); ++j)
-            if (j != i && lengthSquared(pts[i] - pts[j]) < h * h && !(phase[i] == kAir && phase[j] == kAir))
-                brute.insert(std::uint32_t(j));
-        const auto la = a.of(i), lb = b.of(i);
-        CHECK(std::set<std::uint32_t>(la.begin(), la.end()) == brute);
-        CHECK(std::equal(la.begin(), la.end(), lb.begin(), lb.end()));  // same order: deterministic
+    for (const bool wide : {true, false}) {
+        CAPTURE(wide);
+        NeighbourLists a, b;
+        a.avx512 = b.avx512 = wide;
+        buildFluidNeighbours(serial, g1, phase.data(), phases, h, a);
+        buildFluidNeighbours(two, g2, phase.data(), phases, h, b);
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            std::set<std::uint32_t> brute;
+            for (std::size_t j = 0; j < pts.size(); ++j)
+                if (j != i && lengthSquared(pts[i] - pts[j]) < h * h && !(phase[i] == kAir && phase[j] == kAir))
+                    brute.insert(std::uint32_t(j));
+            const auto la = a.of(i), lb = b.of(i);
+            CHECK(std::set<std::uint32_t>(la.begin(), la.end()) == brute);
+            CHECK(std::equal(la.begin(), la.end(), lb.begin(), lb.end()));  // same order: deterministic
+        }
     }
 }
 
@@ -101,6 +106,52 @@ TEST_CASE("grid: cells are sorted by x and lists carry exact squared distances, 
             pairs += brute.size();
         }
         CHECK(pairs > 10 * pts.size());  // the case is dense enough to mean something
+    }
+}
+
+TEST_CASE("grid: the 16-lane (AVX-512) and the baseline list builds store the same lists, bit for bit") {
+    // Random sets (with the phase mask, and 1000 m from the origin), a lattice (ties in
+    // x, pairs at exactly the lattice spacing) and a dense cluster (the stride grows).
+    struct Case {
+        std::vector<Vec3f> pts;
+        float h;
+        bool mask;
+    };
+    std::vector<Case> cases;
+    cases.push_back({randomPoints(4000, 0.5f, 31), 0.08f, true});
+    auto far = randomPoints(3000, 0.4f, 32);
+    for (auto& p : far) p = p + Vec3f{1000.0f, -500.0f, 250.0f};
+    cases.push_back({far, 0.07f, false});
+    std::vector<Vec3f> lattice;
+    for (int k = 0; k < 14; ++k)
+        for (int j = 0; j < 14; ++j)
+            for (int i = 0; i < 14; ++i) lattice.push_back({0.01f * float(i), 0.01f * float(j), 0.01f * float(k)});
+    cases.push_back({lattice, 0.02f, false});
+    cases.push_back({randomPoints(300, 0.02f, 33), 0.1f, false});
+    if (!hasAvx512Search()) MESSAGE("no AVX-512 on this CPU or build: both runs take the baseline tests");
+    TbbJobSystem two(2);
+    PhaseTable phases;
+    for (const Case& c : cases) {
+        std::vector<std::uint8_t> phase(c.pts.size(), kLiquid);
+        std::mt19937 rng(5);
+        for (auto& p : phase) p = (rng() % 3 == 0) ? kAir : kLiquid;
+        NeighbourGrid g;
+        g.build(two, c.pts, c.h);
+        NeighbourLists wide, base;
+        base.avx512 = false;
+        buildFluidNeighbours(two, g, c.mask ? phase.data() : nullptr, phases, c.h, wide);
+        buildFluidNeighbours(two, g, c.mask ? phase.data() : nullptr, phases, c.h, base);
+        REQUIRE(wide.size() == base.size());
+        CHECK(wide.totalPairs() == base.totalPairs());
+        CHECK(wide.totalPairs() > 10 * c.pts.size());
+        bool same = true;
+        for (std::size_t i = 0; i < c.pts.size(); ++i) {
+            const auto a = wide.of(i), b = base.of(i);
+            const auto da = wide.distances2Of(i), db = base.distances2Of(i);
+            same = same && std::equal(a.begin(), a.end(), b.begin(), b.end()) &&
+                   std::memcmp(da.data(), db.data(), da.size() * sizeof(float)) == 0;
+        }
+        CHECK(same);
     }
 }
 

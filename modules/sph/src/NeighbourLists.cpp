@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <bit>
+#include <cstdlib>
 #include <cstring>
+#include <string_view>
 #include <limits>
 #include <numeric>
 
+#include "NeighbourSearch.h"
 #include "Simd.h"
 
 namespace mn::sph {
@@ -15,172 +18,21 @@ std::size_t NeighbourLists::totalPairs() const {
     return std::accumulate(counts.begin(), counts.end(), std::size_t(0));
 }
 
-namespace {
-
-// One x-row of the 3x3x3 stencil: three consecutive cells along x, i.e. one
-// contiguous range of sorted positions, sorted by x (NeighbourGrid orders each
-// cell by x). lo/hi are the [y, z] bounds of the row's cells [m].
-struct Row {
-    std::uint32_t begin, end;
-    float ylo, yhi, zlo, zhi;
-};
-
-// The (non-empty) rows of the stencil around cell c.
-int stencilRows(const NeighbourGrid& g, CellCoord c, Row (&rows)[9]) {
-    const CellCoord d = g.dims();
-    const int x0 = std::max(c.x - 1, 0), x1 = std::min(c.x + 1, d.x - 1);
-    int count = 0;
-    if (x0 > x1) return 0;
-    const float cs = g.cellSize();
-    const Vec3f o = g.origin();
-    for (int dz = -1; dz <= 1; ++dz) {
-        const int z = c.z + dz;
-        if (z < 0 || z >= d.z) continue;
-        for (int dy = -1; dy <= 1; ++dy) {
-            const int y = c.y + dy;
-            if (y < 0 || y >= d.y) continue;
-            const std::uint32_t a = g.cellIndex({x0, y, z}), b = g.cellIndex({x1, y, z});
-            const std::uint32_t rb = g.cellBegin(a), re = g.cellEnd(b);
-            if (rb < re) rows[count++] = {rb, re, o.y + float(y) * cs, o.y + float(y + 1) * cs,
-                                          o.z + float(z) * cs, o.z + float(z + 1) * cs};
-        }
-    }
-    return count;
-}
-
-// Widening [m] of the geometric pruning below, so that it never drops a pair the
-// exact test (float |d|^2 < r^2, as a brute-force search computes it) keeps: cell
-// bounds are origin + c h in float while points are binned by floor((x - o) / h).
-float pruneSlack(const NeighbourGrid& g) {
-    const Vec3f o = g.origin();
-    const CellCoord d = g.dims();
-    const float cs = g.cellSize();
-    const float extent = float(std::max({d.x, d.y, d.z})) * cs;
-    const float mag = std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z)}) + extent;
-    return 1e-4f * cs + 1e-5f * mag;
-}
-
-// Squared distance [m^2] from p to the [y, z] slab of a row (a lower bound for
-// every candidate of the row, made smaller by `slack`).
-inline float rowGap2(const Row& row, Vec3f p, float slack) {
-    const float gy = std::max(std::max(row.ylo - slack - p.y, p.y - row.yhi - slack), 0.0f);
-    const float gz = std::max(std::max(row.zlo - slack - p.z, p.z - row.zhi - slack), 0.0f);
-    return gy * gy + gz * gz;
-}
-
-// First position k in [a, end) of a row sorted by x with X[k] > x (kStrict: >= x)
-// when X[a-1] <= x: walks forward 4 at a time, without data-dependent branches in
-// the usual case of a short step (branch mispredictions cost more than the tests).
-template <bool kStrict>
-inline std::uint32_t advanceTo(const float* X, std::uint32_t a, std::uint32_t end, float x) {
-#if MN_SPH_SSE2
-    const __m128 v = _mm_set1_ps(x);
-    for (;;) {
-        const __m128 q0 = _mm_loadu_ps(X + a), q1 = _mm_loadu_ps(X + a + 4);
-        const unsigned m = unsigned(_mm_movemask_ps(kStrict ? _mm_cmplt_ps(q0, v) : _mm_cmple_ps(q0, v))) |
-                           unsigned(_mm_movemask_ps(kStrict ? _mm_cmplt_ps(q1, v) : _mm_cmple_ps(q1, v))) << 4;
-        const unsigned step = unsigned(std::countr_zero(~m));  // lanes still before x (a prefix: sorted)
-        a += step;
-        if (step < 8 || a >= end) return a < end ? a : end;
-    }
+bool hasAvx512Search() {
+#if defined(__x86_64__) || defined(__i386__)
+    // The 16-lane build needs AVX-512F (zmm compress) and POPCNT; GCC's check also
+    // asks the OS whether it saves the zmm state. MN_SPH_NO_AVX512 (set, not "0")
+    // turns it off for the whole process (to compare the two, or to rule it out).
+    static const bool has = [] {
+        const char* off = std::getenv("MN_SPH_NO_AVX512");
+        if (off != nullptr && *off != '\0' && std::string_view(off) != "0") return false;
+        return avx512SearchCompiled() && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("popcnt");
+    }();
+    return has;
 #else
-    while (a < end && (kStrict ? X[a] < x : X[a] <= x)) ++a;
-    return a;
+    return false;
 #endif
 }
-
-// Appends to `out` the point index S[k] of every sorted position k in [lo, hi),
-// k != self, with |x_k - p|^2 < r2, ascending k, and (if out2) that squared
-// distance to out2. 4 candidates at a time: the arrays are padded so loads past
-// hi stay in bounds; lanes past hi are masked off; the store is branchless (each
-// lane written, the count advanced by its bit).
-template <bool kDist, bool kSelf>
-inline std::uint32_t testRange(const float* X, const float* Y, const float* Z, const std::uint32_t* S,
-                               std::uint32_t lo, std::uint32_t hi, std::uint32_t self, Vec3f p, float r2,
-                               std::uint32_t* out, float* out2, std::uint32_t cnt) {
-#if MN_SPH_SSE2
-    const __m128 px = _mm_set1_ps(p.x), py = _mm_set1_ps(p.y), pz = _mm_set1_ps(p.z), rr = _mm_set1_ps(r2);
-    auto group = [&](std::uint32_t k, unsigned keep) {
-        const __m128 dx = _mm_sub_ps(_mm_loadu_ps(X + k), px);
-        const __m128 dy = _mm_sub_ps(_mm_loadu_ps(Y + k), py);
-        const __m128 dz = _mm_sub_ps(_mm_loadu_ps(Z + k), pz);
-        // Same operation order as lengthSquared: (dx dx + dy dy) + dz dz.
-        const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
-        unsigned bits = unsigned(_mm_movemask_ps(_mm_cmplt_ps(d2, rr))) & keep;
-        if constexpr (kSelf)
-            if (self - k < 4) bits &= ~(1u << (self - k));
-        alignas(16) float e[4];
-        if constexpr (kDist) _mm_store_ps(e, d2);
-        for (unsigned lane = 0; lane < 4; ++lane) {
-            out[cnt] = S[k + lane];
-            if constexpr (kDist) out2[cnt] = e[lane];
-            cnt += (bits >> lane) & 1u;
-        }
-    };
-    std::uint32_t k = lo;
-    for (; k + 4 <= hi; k += 4) group(k, 0xFu);
-    if (k < hi) group(k, (1u << (hi - k)) - 1u);  // lanes past hi masked off
-#else
-    for (std::uint32_t k = lo; k < hi; ++k) {
-        const float dx = X[k] - p.x, dy = Y[k] - p.y, dz = Z[k] - p.z;
-        const float d2 = dx * dx + dy * dy + dz * dz;
-        if (d2 < r2 && (!kSelf || k != self)) {
-            if constexpr (kDist) out2[cnt] = d2;
-            out[cnt++] = S[k];
-        }
-    }
-#endif
-    return cnt;
-}
-
-// testRange for a block of Q queries of one cell against the same candidates:
-// each group of 4 candidates is loaded once and tested against every query of
-// the block (the x-window is the union of theirs; the exact test decides).
-template <int Q, bool kSelf>
-inline void testRangeBlock(const float* X, const float* Y, const float* Z, const std::uint32_t* S, std::uint32_t lo,
-                           std::uint32_t hi, std::uint32_t self0, const Vec3f* p, float r2, std::uint32_t* const* out,
-                           float* const* out2, std::uint32_t* cnt) {
-#if MN_SPH_SSE2
-    const __m128 rr = _mm_set1_ps(r2);
-    __m128 px[Q], py[Q], pz[Q];
-    for (int q = 0; q < Q; ++q) {
-        px[q] = _mm_set1_ps(p[q].x);
-        py[q] = _mm_set1_ps(p[q].y);
-        pz[q] = _mm_set1_ps(p[q].z);
-    }
-    auto group = [&](std::uint32_t k, unsigned keep) {
-        const __m128 x = _mm_loadu_ps(X + k), y = _mm_loadu_ps(Y + k), z = _mm_loadu_ps(Z + k);
-        for (int q = 0; q < Q; ++q) {
-            const __m128 dx = _mm_sub_ps(x, px[q]), dy = _mm_sub_ps(y, py[q]), dz = _mm_sub_ps(z, pz[q]);
-            // Same operation order as lengthSquared: (dx dx + dy dy) + dz dz.
-            const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
-            unsigned bits = unsigned(_mm_movemask_ps(_mm_cmplt_ps(d2, rr))) & keep;
-            if constexpr (kSelf) {
-                const std::uint32_t self = self0 + std::uint32_t(q);
-                if (self - k < 4) bits &= ~(1u << (self - k));
-            }
-            if (bits == 0) continue;
-            alignas(16) float e[4];
-            _mm_store_ps(e, d2);
-            std::uint32_t c = cnt[q];
-            for (unsigned lane = 0; lane < 4; ++lane) {
-                out[q][c] = S[k + lane];
-                out2[q][c] = e[lane];
-                c += (bits >> lane) & 1u;
-            }
-            cnt[q] = c;
-        }
-    };
-    std::uint32_t k = lo;
-    for (; k + 4 <= hi; k += 4) group(k, 0xFu);
-    if (k < hi) group(k, (1u << (hi - k)) - 1u);  // lanes past hi masked off
-#else
-    for (int q = 0; q < Q; ++q)
-        cnt[q] = testRange<true, kSelf>(X, Y, Z, S, lo, hi, self0 + std::uint32_t(q), p[q], r2, out[q], out2[q], cnt[q]);
-#endif
-}
-
-}  // namespace
 
 void buildFluidNeighbours(JobSystem& jobs, const NeighbourGrid& grid, const std::uint8_t* phase,
                           const PhaseTable& phases, float radius, NeighbourLists& out) {
@@ -207,99 +59,17 @@ void buildFluidNeighbours(JobSystem& jobs, const NeighbourGrid& grid, const std:
         if (diff == 0 && phase[0] < kPhaseCount && phases.interacts[phase[0]][phase[0]]) useMask = false;
     }
 
-    const std::uint32_t* S = sorted.data();
-    constexpr int kBlock = 4;  // points of a cell tested together against each candidate group
+    const bool wide = out.avx512 && hasAvx512Search();
     for (;;) {
         out.indices.resize(n * out.stride);
         out.distances2.resize(n * out.stride);
+        const FluidChunkArgs args{&grid, X, Y, Z, sorted.data(), occupied.data(), r2, r2Wide, slack, w, useMask, phase,
+                                  &phases, out.stride, out.indices.data(), out.distances2.data(), out.counts.data()};
         const std::uint32_t stride = out.stride;
         std::vector<std::uint32_t> maxCount;
         const std::uint32_t needed = parallelReduce(
             jobs, "sph.neighbours.fluid", occupied.size(), 32, std::uint32_t(0), maxCount,
-            [&](IndexRange r) {
-                std::uint32_t localMax = 0;
-                Row rows[9];
-                std::uint32_t lo[9], hi[9];
-                std::vector<std::uint32_t> hit;
-                std::vector<float> hitD2;
-                for (std::size_t o = r.begin; o < r.end; ++o) {
-                    const std::uint32_t cell = occupied[o];
-                    const int nrows = stencilRows(grid, grid.cellCoord(cell), rows);
-                    std::size_t total = 0;
-                    int selfRow = -1;  // the row holding the cell itself
-                    for (int row = 0; row < nrows; ++row) {
-                        lo[row] = hi[row] = rows[row].begin;
-                        total += rows[row].end - rows[row].begin;
-                        if (rows[row].begin <= grid.cellBegin(cell) && grid.cellBegin(cell) < rows[row].end) selfRow = row;
-                    }
-                    if (hit.size() < kBlock * (total + 4)) {
-                        hit.resize(kBlock * (total + 4));
-                        hitD2.resize(kBlock * (total + 4));
-                    }
-                    std::uint32_t* hitQ[kBlock];
-                    float* hitD2Q[kBlock];
-                    for (int q = 0; q < kBlock; ++q) {
-                        hitQ[q] = hit.data() + std::size_t(q) * (total + 4);
-                        hitD2Q[q] = hitD2.data() + std::size_t(q) * (total + 4);
-                    }
-                    // The cell's points come in ascending x, taken kBlock at a time: each
-                    // row's x-window (first p.x - h, last p.x + h) only moves forward; rows
-                    // whose [y, z] slab is out of every point's reach are skipped.
-                    const std::uint32_t cellEnd = grid.cellEnd(cell);
-                    for (std::uint32_t k0 = grid.cellBegin(cell); k0 < cellEnd; k0 += kBlock) {
-                        const int nq = int(std::min<std::uint32_t>(kBlock, cellEnd - k0));
-                        Vec3f p[kBlock];
-                        std::uint32_t cnt[kBlock] = {};
-                        for (int q = 0; q < nq; ++q) p[q] = {X[k0 + q], Y[k0 + q], Z[k0 + q]};
-                        const float xmin = p[0].x - w, xmax = p[nq - 1].x + w;
-                        for (int row = 0; row < nrows; ++row) {
-                            const Row& R = rows[row];
-                            float gap2 = rowGap2(R, p[0], slack);
-                            for (int q = 1; q < nq; ++q) gap2 = std::min(gap2, rowGap2(R, p[q], slack));
-                            if (gap2 >= r2Wide) continue;
-                            // (A skipped row's window stays behind: walking on from there is still right.)
-                            const std::uint32_t a = advanceTo<false>(X, lo[row], R.end, xmin);
-                            const std::uint32_t b = advanceTo<true>(X, hi[row] > a ? hi[row] : a, R.end, xmax);
-                            lo[row] = a;
-                            hi[row] = b;
-                            if (nq == kBlock) {
-                                if (row == selfRow)
-                                    testRangeBlock<kBlock, true>(X, Y, Z, S, a, b, k0, p, r2, hitQ, hitD2Q, cnt);
-                                else
-                                    testRangeBlock<kBlock, false>(X, Y, Z, S, a, b, k0, p, r2, hitQ, hitD2Q, cnt);
-                            } else {
-                                for (int q = 0; q < nq; ++q)
-                                    cnt[q] = row == selfRow ? testRange<true, true>(X, Y, Z, S, a, b, k0 + q, p[q], r2,
-                                                                                    hitQ[q], hitD2Q[q], cnt[q])
-                                                            : testRange<true, false>(X, Y, Z, S, a, b, k0 + q, p[q], r2,
-                                                                                     hitQ[q], hitD2Q[q], cnt[q]);
-                            }
-                        }
-                        for (int q = 0; q < nq; ++q) {
-                            // The phase table, then store (ascending sorted position: rows in cell order).
-                            const std::uint32_t i = S[k0 + q];
-                            std::uint32_t* hq = hitQ[q];
-                            float* dq = hitD2Q[q];
-                            std::uint32_t kept = cnt[q];
-                            if (useMask) {
-                                const std::uint8_t pi = phase[i];
-                                kept = 0;
-                                for (std::uint32_t h = 0; h < cnt[q]; ++h) {
-                                    const std::uint32_t j = hq[h];
-                                    hq[kept] = j;
-                                    dq[kept] = dq[h];
-                                    kept += phases.interacts[pi][phase[j]] ? 1u : 0u;
-                                }
-                            }
-                            std::copy_n(hq, std::min(kept, stride), out.indices.data() + std::size_t(i) * stride);
-                            std::copy_n(dq, std::min(kept, stride), out.distances2.data() + std::size_t(i) * stride);
-                            out.counts[i] = std::min(kept, stride);
-                            localMax = std::max(localMax, kept);
-                        }
-                    }
-                }
-                return localMax;
-            },
+            [&](IndexRange r) { return wide ? fluidChunkAvx512(args, r) : fluidChunk<BaselineTests>(args, r); },
             [](std::uint32_t a, std::uint32_t b) { return std::max(a, b); });
         out.overflow = 0;
         if (needed <= stride) break;

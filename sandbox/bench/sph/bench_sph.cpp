@@ -6,6 +6,10 @@
 //   --sim-seconds  run the dam break this long per solver at 50k (time per simulated second)
 //   --sim-spacing  particle spacing of that run [m] (default 0.0117, ~48.5k; 0.0111 ~59k)
 //   --steps 0      no step benchmark
+// The neighbour search runs with the AVX-512 list tests and, where the CPU has them,
+// again with the baseline (SSE2 or scalar) ones: the `solver` column names which.
+// The steps take the AVX-512 tests where the CPU has them; MN_SPH_NO_AVX512=1 turns
+// them off for the whole run.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -40,7 +44,8 @@ struct Row {
 };
 
 // Cube lattice of about n points, spacing s; radius for ~28 neighbours (4/3 pi (h/s)^3 = 28).
-Row searchBench(std::size_t n, unsigned threads, int reps) {
+// `wide`: the AVX-512 tests where the CPU has them (else the SSE2 / scalar ones).
+Row searchBench(std::size_t n, unsigned threads, int reps, bool wide) {
     const float s = 0.01f;
     const int side = int(std::lround(std::cbrt(double(n))));
     std::vector<Vec3f> p;
@@ -51,6 +56,7 @@ Row searchBench(std::size_t n, unsigned threads, int reps) {
     auto jobs = makeJobSystem(threads);
     NeighbourGrid g;
     NeighbourLists l;
+    l.avx512 = wide;
     PhaseTable phases;
     g.build(*jobs, p, h);
     buildFluidNeighbours(*jobs, g, nullptr, phases, h, l);  // warm-up
@@ -62,7 +68,7 @@ Row searchBench(std::size_t n, unsigned threads, int reps) {
     const auto t1 = Clock::now();
     Row row;
     row.bench = "neighbour_search";
-    row.solver.assign(1, '-');
+    row.solver = wide && hasAvx512Search() ? "avx512" : "baseline";  // the list tests taken (baseline: SSE2 or scalar)
     row.particles = p.size();
     row.threads = threads;
     row.steps = reps;
@@ -140,7 +146,7 @@ Row simBench(float spacing, const std::string& solver, unsigned threads, double 
 }
 
 void print(const Row& r) {
-    std::printf("%-17s %-6s %8zu particles %u thr: %8.2f ms/step  %10.3g particle-steps/s", r.bench.c_str(),
+    std::printf("%-17s %-8s %8zu particles %u thr: %8.2f ms/step  %10.3g particle-steps/s", r.bench.c_str(),
                 r.solver.c_str(), r.particles, r.threads, r.msPerStep, r.particleStepsPerSecond);
     if (r.neighbours > 0) std::printf("  %.1f neighbours", r.neighbours);
     if (r.wallPerSimSecond > 0)
@@ -180,7 +186,10 @@ int main(int argc, char** argv) {
     std::vector<std::size_t> sizes{50000};
     if (large) sizes.push_back(200000);
     for (std::size_t n : sizes)
-        for (unsigned t : {1u, 2u}) print(rows.emplace_back(searchBench(n, t, n > 100000 ? 5 : 20)));
+        for (const bool wide : {true, false}) {
+            if (!wide && !hasAvx512Search()) continue;  // the same tests as the first row
+            for (unsigned t : {1u, 2u}) print(rows.emplace_back(searchBench(n, t, n > 100000 ? 5 : 20, wide)));
+        }
     if (!onlySearch) {
         // Dam break spacing for ~50k / ~200k particles (fluid block 0.4 x 0.5 x 0.4 m, walls excluded).
         std::vector<float> spacings{0.0117f};
