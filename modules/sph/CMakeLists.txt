@@ -13,23 +13,18 @@ if(MN_SPH_CORE_ONLY)
 endif()
 mn_add_module(sph SOURCES ${MN_SPH_SOURCES})
 target_include_directories(minnaert_sph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# The fluid lists' 16-lane tests (src/NeighbourListsAvx512.cpp): that file alone is
-# compiled for AVX-512F, without fused multiply-adds (the distances must round as in
-# the SSE2 path); the build takes it at run time only on a CPU that has it.
-include(CheckCXXCompilerFlag)
+# The fluid lists' 16-lane tests (src/NeighbourListsAvx512.cpp; its own functions get
+# the AVX-512 target by pragma, and the build takes them at run time only on a CPU that
+# has it). No fused multiply-adds in the list files: the distances must round alike in
+# every path (also should MN_NATIVE allow FMA).
 set(MN_SPH_USE_AVX512 OFF)
-if(NOT MN_SCALAR AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
-  check_cxx_compiler_flag("-mavx512f -mfma -mpopcnt -ffp-contract=off" MN_CXX_HAS_AVX512F)
-  set(MN_SPH_USE_AVX512 ${MN_CXX_HAS_AVX512F})
+if(NOT MN_SCALAR AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set(MN_SPH_USE_AVX512 ON)
 endif()
 if(MN_SPH_USE_AVX512)
-  # -mfma only because Eigen's headers refuse -mavx512f without it; -ffp-contract=off
-  # keeps the compiler from fusing anything.
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/NeighbourListsAvx512.cpp PROPERTIES
-    COMPILE_OPTIONS "-mavx512f;-mfma;-mpopcnt;-ffp-contract=off")
   target_compile_definitions(minnaert_sph PRIVATE MN_SPH_AVX512=1)
 else()
   target_compile_definitions(minnaert_sph PRIVATE MN_SPH_AVX512=0)
 endif()
-# The same for the baseline build's file, should MN_NATIVE give it fused multiply-adds.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/NeighbourLists.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/NeighbourLists.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/NeighbourListsAvx512.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -14,6 +14,11 @@
 
 namespace mn::sph {
 
+// NeighbourListsAvx512.cpp: the 16-lane chunk (compiled for AVX-512: call it only
+// when hasAvx512Search()), and whether the build has it.
+std::uint32_t fluidChunkAvx512(const FluidChunkArgs& a, IndexRange r);
+bool avx512SearchCompiled();
+
 std::size_t NeighbourLists::totalPairs() const {
     return std::accumulate(counts.begin(), counts.end(), std::size_t(0));
 }

@@ -1,16 +1,44 @@
-// The fluid neighbour-list build with 16-lane AVX-512 candidate tests. CMake
-// compiles this file alone with -mavx512f (and -ffp-contract=off, so that
-// |d|^2 = (dx dx + dy dy) + dz dz rounds as in the SSE2 and scalar builds: no
-// fused multiply-add); buildFluidNeighbours calls it only when hasAvx512Search().
+// The fluid neighbour-list build with 16-lane AVX-512 candidate tests;
+// buildFluidNeighbours calls it only when hasAvx512Search().
+//
+// Only this file's own functions are compiled for AVX-512: every header the
+// shared code needs (the standard library, Eigen, the engine) is included first,
+// for the baseline instruction set, and the target pragma then covers
+// NeighbourSearch.h (internal linkage) and the code below. Compiling the whole
+// file with -mavx512f instead would also compile the inline functions it uses
+// from those headers (std::vector, Eigen) for AVX-512, and the linker may keep
+// such a copy for the whole program, which would then fault on other CPUs.
+// CMake compiles the file with -ffp-contract=off, so that
+// |d|^2 = (dx dx + dy dy) + dz dz rounds as in the SSE2 and scalar builds (no
+// fused multiply-add).
+//
 // Against the 4-lane SSE2 tests, a group of 16 candidates is loaded once per
 // block of 4 query points and each query's hits are stored by two compress
 // instructions instead of eight per-lane stores. Same lists, same order, same
 // distances (tests/sph/test_grid.cpp compares the two builds).
-#include "NeighbourSearch.h"
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "Simd.h"
+#include "minnaert/engine/JobSystem.h"
+#include "minnaert/sph/NeighbourGrid.h"
+#include "minnaert/sph/NeighbourLists.h"
+#include "minnaert/sph/Particles.h"
 
 #if MN_SPH_AVX512
 #include <immintrin.h>
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx512f,popcnt"))), apply_to = function)
+#else
+#pragma GCC push_options
+#pragma GCC target("avx512f,popcnt")
 #endif
+#endif
+
+#include "NeighbourSearch.h"
 
 namespace mn::sph {
 
@@ -67,6 +95,13 @@ struct Avx512Tests {
 }  // namespace
 
 std::uint32_t fluidChunkAvx512(const FluidChunkArgs& a, IndexRange r) { return fluidChunk<Avx512Tests>(a, r); }
+
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
+#pragma GCC pop_options
+#endif
+
 bool avx512SearchCompiled() { return true; }
 
 #else

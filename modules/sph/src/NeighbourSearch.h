@@ -1,9 +1,10 @@
 #pragma once
 // Private to the SPH module: the pieces of the fluid neighbour-list build that
 // NeighbourLists.cpp (SSE2 or scalar) and NeighbourListsAvx512.cpp (16 lanes,
-// compiled with -mavx512f) share. Everything here is in an unnamed namespace on
-// purpose: each of the two translation units gets its own copy, compiled for its
-// own instruction set. The per-cell loop (fluidChunk) is one template over the
+// included there under an AVX-512 target pragma) share. Everything here has
+// internal linkage on purpose: each of the two translation units gets its own
+// copy, compiled for its own instruction set, and none can stand in for the other
+// at link time. The per-cell loop (fluidChunk) is one template over the
 // candidate test, so both builds walk cells, rows and windows the same way and
 // store the same lists, bit for bit (tested).
 #include <algorithm>
@@ -35,11 +36,6 @@ struct FluidChunkArgs {
     float* distances2;
     std::uint32_t* counts;
 };
-
-// The 16-lane chunk (NeighbourListsAvx512.cpp), when the build has it; the caller
-// checks the CPU (hasAvx512Search()).
-std::uint32_t fluidChunkAvx512(const FluidChunkArgs& a, IndexRange r);
-bool avx512SearchCompiled();
 
 namespace {
 
