@@ -10,6 +10,7 @@
 // again with the baseline (SSE2 or scalar) ones: the `solver` column names which.
 // The steps take the AVX-512 tests where the CPU has them; MN_SPH_NO_AVX512=1 turns
 // them off for the whole run.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -35,11 +36,21 @@ using Clock = std::chrono::steady_clock;
 namespace {
 double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
 
+double median(std::vector<double> v) {
+    if (v.empty()) return 0;
+    std::sort(v.begin(), v.end());
+    const std::size_t m = v.size() / 2;
+    return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
 struct Row {
     std::string bench, solver;
     std::size_t particles = 0;
     unsigned threads = 0;
     double msPerStep = 0, particleStepsPerSecond = 0, wallPerSimSecond = 0, avgDensityError = 0, neighbours = 0;
+    // Median of the single repetitions' or steps' times: a burst of load from other
+    // processes moves it less than the mean (msPerStep). 0 where not measured.
+    double medianMsPerStep = 0;
     int steps = 0;
 };
 
@@ -60,10 +71,13 @@ Row searchBench(std::size_t n, unsigned threads, int reps, bool wide) {
     PhaseTable phases;
     g.build(*jobs, p, h);
     buildFluidNeighbours(*jobs, g, nullptr, phases, h, l);  // warm-up
+    std::vector<double> each;
     const auto t0 = Clock::now();
     for (int r = 0; r < reps; ++r) {
+        const auto a = Clock::now();
         g.build(*jobs, p, h);
         buildFluidNeighbours(*jobs, g, nullptr, phases, h, l);
+        each.push_back(ms(a, Clock::now()));
     }
     const auto t1 = Clock::now();
     Row row;
@@ -73,6 +87,7 @@ Row searchBench(std::size_t n, unsigned threads, int reps, bool wide) {
     row.threads = threads;
     row.steps = reps;
     row.msPerStep = ms(t0, t1) / reps;
+    row.medianMsPerStep = median(each);
     row.particleStepsPerSecond = double(p.size()) / (row.msPerStep * 1e-3);
     row.neighbours = double(l.totalPairs()) / double(p.size());
     return row;
@@ -95,9 +110,12 @@ Row stepBench(float spacing, const std::string& solver, unsigned threads, int st
     if (warm > 0) sim.advance(*jobs, warm);
     sim.resetStageTimes();
     double err = 0, simTime = 0;
+    std::vector<double> each;
     const auto t0 = Clock::now();
     for (int k = 0; k < steps; ++k) {
+        const auto a = Clock::now();
         simTime += sim.stepAdaptive(*jobs, 1.0f);
+        each.push_back(ms(a, Clock::now()));
         err += sim.diagnostics().avgDensityError;
     }
     const auto t1 = Clock::now();
@@ -108,6 +126,7 @@ Row stepBench(float spacing, const std::string& solver, unsigned threads, int st
     row.threads = threads;
     row.steps = steps;
     row.msPerStep = ms(t0, t1) / steps;
+    row.medianMsPerStep = median(each);
     row.particleStepsPerSecond = double(row.particles) / (row.msPerStep * 1e-3);
     row.wallPerSimSecond = ms(t0, t1) * 1e-3 / simTime;
     row.avgDensityError = err / steps;
@@ -146,8 +165,10 @@ Row simBench(float spacing, const std::string& solver, unsigned threads, double 
 }
 
 void print(const Row& r) {
-    std::printf("%-17s %-8s %8zu particles %u thr: %8.2f ms/step  %10.3g particle-steps/s", r.bench.c_str(),
-                r.solver.c_str(), r.particles, r.threads, r.msPerStep, r.particleStepsPerSecond);
+    std::printf("%-17s %-8s %8zu particles %u thr: %8.2f ms/step", r.bench.c_str(), r.solver.c_str(), r.particles,
+                r.threads, r.msPerStep);
+    if (r.medianMsPerStep > 0) std::printf(" (median %.2f)", r.medianMsPerStep);
+    std::printf("  %10.3g particle-steps/s", r.particleStepsPerSecond);
     if (r.neighbours > 0) std::printf("  %.1f neighbours", r.neighbours);
     if (r.wallPerSimSecond > 0)
         std::printf("  %.1f s wall/sim s  avg density err %.3f %%", r.wallPerSimSecond, 100 * r.avgDensityError);
@@ -205,10 +226,11 @@ int main(int argc, char** argv) {
     std::filesystem::path path(csv);
     if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
     std::ofstream out(csv);
-    out << "bench,solver,particles,threads,steps,ms_per_step,particle_steps_per_s,wall_s_per_sim_s,avg_density_error,neighbours\n";
+    out << "bench,solver,particles,threads,steps,ms_per_step,median_ms_per_step,particle_steps_per_s,wall_s_per_sim_s,"
+           "avg_density_error,neighbours\n";
     for (const Row& r : rows)
         out << r.bench << ',' << r.solver << ',' << r.particles << ',' << r.threads << ',' << r.steps << ','
-            << r.msPerStep << ',' << r.particleStepsPerSecond << ',' << r.wallPerSimSecond << ','
+            << r.msPerStep << ',' << r.medianMsPerStep << ',' << r.particleStepsPerSecond << ',' << r.wallPerSimSecond << ','
             << r.avgDensityError << ',' << r.neighbours << '\n';
     std::printf("wrote %s\n", csv.c_str());
     return 0;
