@@ -4,6 +4,7 @@
 #include <cstring>
 #include <random>
 #include <set>
+#include <tuple>
 
 #include "minnaert/engine/JobSystem.h"
 #include "minnaert/engine/Storage.h"
@@ -169,16 +170,30 @@ TEST_CASE("grid: stride grows so no neighbour is dropped in a dense cluster") {
 TEST_CASE("grid: boundary neighbour lists equal brute force") {
     SerialJobSystem jobs;
     const auto bnd = randomPoints(2000, 0.5f, 11);
-    const auto q = randomPoints(500, 0.7f, 12);
     NeighbourGrid g;
     g.build(jobs, bnd, 0.1f);
-    NeighbourLists l;
-    buildBoundaryNeighbours(jobs, g, q, 0.1f, l);
-    for (std::size_t i = 0; i < q.size(); ++i) {
-        std::set<std::uint32_t> brute;
-        for (std::size_t j = 0; j < bnd.size(); ++j)
-            if (lengthSquared(q[i] - bnd[j]) < 0.01f) brute.insert(std::uint32_t(j));
-        CHECK(std::set<std::uint32_t>(l.of(i).begin(), l.of(i).end()) == brute);
+    // Random order (every query starts its row windows afresh), and queries ordered
+    // by cell and by x inside a cell as the fluid rows come (the windows walk forward).
+    auto ordered = randomPoints(12000, 0.7f, 13);
+    std::sort(ordered.begin(), ordered.end(), [&](Vec3f a, Vec3f b) {
+        const CellCoord ca = g.cellOf(a), cb = g.cellOf(b);
+        const auto key = [](CellCoord c) { return std::tuple(c.z, c.y, c.x); };
+        return key(ca) != key(cb) ? key(ca) < key(cb) : a.x < b.x;
+    });
+    for (const auto& q : {randomPoints(500, 0.7f, 12), ordered}) {
+        NeighbourLists l;
+        buildBoundaryNeighbours(jobs, g, q, 0.1f, l);
+        std::size_t pairs = 0;
+        bool same = true;
+        for (std::size_t i = 0; i < q.size(); ++i) {
+            std::set<std::uint32_t> brute;
+            for (std::size_t j = 0; j < bnd.size(); ++j)
+                if (lengthSquared(q[i] - bnd[j]) < 0.01f) brute.insert(std::uint32_t(j));
+            same = same && std::set<std::uint32_t>(l.of(i).begin(), l.of(i).end()) == brute;
+            pairs += brute.size();
+        }
+        CHECK(same);
+        CHECK(pairs > 2 * q.size());  // dense enough to mean something
     }
 }
 

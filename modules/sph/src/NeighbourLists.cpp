@@ -94,6 +94,7 @@ void buildBoundaryNeighbours(JobSystem& jobs, const NeighbourGrid& boundaryGrid,
     const float r2 = radius * radius;
     const float r2Wide = r2 * (1.0f + 1e-4f);
     const float slack = pruneSlack(boundaryGrid);
+    const float w = radius * (1.0f + 1e-4f) + slack;  // x-window half-width [m]
     const float* X = boundaryGrid.sortedX();
     const std::uint32_t* S = boundaryGrid.sortedIndices().data();
     const float* Y = boundaryGrid.sortedY();
@@ -112,10 +113,15 @@ void buildBoundaryNeighbours(JobSystem& jobs, const NeighbourGrid& boundaryGrid,
             [&](IndexRange r) {
                 std::uint32_t localMax = 0;
                 Row rows[9];
+                std::uint32_t lo[9], hi[9];
                 std::vector<std::uint32_t> hit;
-                // Consecutive queries (fluid rows, reordered by cell) mostly share a
-                // cell: reuse its stencil rows.
+                // Consecutive queries (fluid rows, reordered by cell, by x inside a cell)
+                // mostly share a boundary cell and come in ascending x: reuse its stencil
+                // rows, and walk each row's x-window (p.x - w, p.x + w) forward from the
+                // last query's, as the fluid lists do; a new cell or a step back in x
+                // starts the windows again.
                 CellCoord lastCell{-2, -2, -2};
+                float lastX = 0;
                 int nrows = 0;
                 for (std::size_t i = r.begin; i < r.end; ++i) {
                     const Vec3f p = localQueries[i];
@@ -124,22 +130,25 @@ void buildBoundaryNeighbours(JobSystem& jobs, const NeighbourGrid& boundaryGrid,
                     const bool inGrid = boundaryGrid.inside(c);
                     if (boundaryGrid.pointCount() > 0 && c.x >= -1 && c.y >= -1 && c.z >= -1 &&
                         c.x <= dims.x && c.y <= dims.y && c.z <= dims.z && (!inGrid || near[boundaryGrid.cellIndex(c)])) {
-                        if (!(c == lastCell)) {
+                        const bool newCell = !(c == lastCell);
+                        if (newCell) {
                             nrows = stencilRows(boundaryGrid, c, rows);
                             lastCell = c;
                             std::size_t total = 0;
                             for (int row = 0; row < nrows; ++row) total += rows[row].end - rows[row].begin;
                             if (hit.size() < total + 4) hit.resize(total + 4);
                         }
+                        if (newCell || p.x < lastX)
+                            for (int row = 0; row < nrows; ++row) lo[row] = hi[row] = rows[row].begin;
+                        lastX = p.x;
                         for (int row = 0; row < nrows; ++row) {
                             const Row& R = rows[row];
-                            const float gap2 = rowGap2(R, p, slack);
-                            if (gap2 >= r2Wide) continue;
-                            // x-window of the row by binary search (the row is sorted by x).
-                            const float w = std::sqrt(r2Wide - gap2) + slack;
-                            const std::uint32_t a = std::uint32_t(
-                                std::upper_bound(X + R.begin, X + R.end, p.x - w) - X);
-                            const std::uint32_t b = std::uint32_t(std::lower_bound(X + a, X + R.end, p.x + w) - X);
+                            if (rowGap2(R, p, slack) >= r2Wide) continue;
+                            // (A skipped row's window stays behind: walking on from there is still right.)
+                            const std::uint32_t a = advanceTo<false>(X, lo[row], R.end, p.x - w);
+                            const std::uint32_t b = advanceTo<true>(X, hi[row] > a ? hi[row] : a, R.end, p.x + w);
+                            lo[row] = a;
+                            hi[row] = b;
                             cnt = testRange<false, false>(X, Y, Z, S, a, b, ~0u, p, r2, hit.data(), nullptr, cnt);
                         }
                         std::copy_n(hit.data(), std::min(cnt, stride), out.indices.data() + i * stride);

@@ -16,8 +16,9 @@
 // float test keeps); the distance test runs 4 candidates at a time (SSE2), or
 // 16 (AVX-512, compress stores) where the CPU has it and the build could compile
 // it: the same lists, bit for bit (hasAvx512Search(), NeighbourLists::avx512).
-// Boundary queries skip cells with no boundary point in their stencil and find
-// each row's window by binary search.
+// Boundary queries skip cells with no boundary point in their stencil; while
+// consecutive queries share a boundary cell and x ascends (fluid rows come by
+// cell, by x inside a cell), each row's x-window walks forward as above.
 // The stride grows when a particle has more neighbours than it (rebuild), so
 // nothing is ever dropped (up to `limit`, see NeighbourLists).
 #include <cstdint>
