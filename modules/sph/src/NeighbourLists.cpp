@@ -1,13 +1,9 @@
 #include "minnaert/sph/NeighbourLists.h"
 
 #include <algorithm>
-#include <cmath>
-#include <bit>
 #include <cstdlib>
-#include <cstring>
-#include <string_view>
-#include <limits>
 #include <numeric>
+#include <string_view>
 
 #include "NeighbourSearch.h"
 #include "Simd.h"
