@@ -1,6 +1,8 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <numbers>
+#include <vector>
 
 #include "minnaert/sph/Kernels.h"
 
@@ -69,6 +71,39 @@ TEST_CASE("cubic spline gradient is the derivative of W") {
         const Vec3f g = k.gradW({r, 0, 0}, r);
         CHECK(g.x == doctest::Approx(dWdr).epsilon(0.01));
     }
+}
+
+TEST_CASE("cubic spline: the branch-free W and gradient equal the piecewise Monaghan 1992 form, bit for bit") {
+    // The kernel selects between its two pieces without branches (so list loops vectorise);
+    // here the plain piecewise form, as written in the paper, at r = 0, the joint q = 1/2,
+    // the support edge, outside it, and a fine sweep.
+    const float h = 0.05128f;
+    const CubicSplineKernel k(h);
+    const float pi = std::numbers::pi_v<float>;
+    const float kk = 8.0f / (pi * h * h * h), l = 48.0f / (pi * h * h * h), invH = 1.0f / h;
+    auto W = [&](float r2) {
+        if (r2 >= h * h) return 0.0f;
+        const float q = std::sqrt(r2) * invH;
+        if (q <= 0.5f) return kk * (6.0f * q * q * q - 6.0f * q * q + 1.0f);
+        const float d = 1.0f - q;
+        return kk * 2.0f * d * d * d;
+    };
+    auto G = [&](float r) {
+        if (r >= h || r <= 1e-12f) return 0.0f;
+        const float q = r * invH;
+        const float f = q <= 0.5f ? q * (3.0f * q - 2.0f) : -(1.0f - q) * (1.0f - q);
+        return l * f * invH / r;
+    };
+    std::vector<float> rs = {0.0f, 1e-13f, 0.5f * h, std::nextafter(0.5f * h, h), h, std::nextafter(h, 0.0f), 1.5f * h};
+    for (int i = 0; i <= 4000; ++i) rs.push_back(1.2f * h * float(i) / 4000.0f);
+    int mismatches = 0;
+    for (const float r : rs) {
+        const float w = k.W(r * r), g = k.gradFactor(r);
+        if (!(std::isfinite(w) && std::isfinite(g)) || w != W(r * r) || g != G(r)) ++mismatches;
+    }
+    CHECK(mismatches == 0);
+    CHECK(k.gradFactor(0.0f) == 0.0f);
+    CHECK(k.W(h * h) == 0.0f);
 }
 
 TEST_CASE("kernel names") {

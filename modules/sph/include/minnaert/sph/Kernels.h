@@ -57,20 +57,22 @@ struct CubicSplineKernel {
         l = 48.0f / (pi * h * h * h);
         visc = 45.0f / (pi * std::pow(h, 6.0f));
     }
+    // W and gradFactor evaluate both pieces and select (no branches), so the per-pair
+    // loops over a list vectorise; the same values as the piecewise form, bit for bit.
     float W(float r2) const {
-        if (r2 >= h2) return 0.0f;
         const float q = std::sqrt(r2) * invH;
-        if (q <= 0.5f) return k * (6.0f * q * q * q - 6.0f * q * q + 1.0f);
         const float d = 1.0f - q;
-        return k * 2.0f * d * d * d;
+        const float inner = k * (6.0f * q * q * q - 6.0f * q * q + 1.0f), outer = k * 2.0f * d * d * d;
+        const float w = q <= 0.5f ? inner : outer;
+        return r2 < h2 ? w : 0.0f;
     }
     float W0() const { return k; }
     float gradFactor(float r) const {
-        if (r >= h || r <= 1e-12f) return 0.0f;
         const float q = r * invH;
         // grad W = l * f(q) * rij / (r h)
         const float f = q <= 0.5f ? q * (3.0f * q - 2.0f) : -(1.0f - q) * (1.0f - q);
-        return l * f * invH / r;
+        const float g = l * f * invH / r;  // r = 0: NaN, selected away below
+        return r < h && r > 1e-12f ? g : 0.0f;
     }
     Vec3f gradW(Vec3f rij, float r) const { return rij * gradFactor(r); }
     float viscosityLaplacian(float r) const { return r < h ? visc * (h - r) : 0.0f; }
