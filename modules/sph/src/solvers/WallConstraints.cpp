@@ -45,58 +45,72 @@ void WallConstraints::prepare(ForceContext& ctx, const float* mass, float rho0, 
         rho_.assign(nb, 0.0f);
         pressure_.assign(nb, 0.0f);
         full_.assign(nb, 0);
+        active_.clear();
         rho0_ = rho0;
     }
-    buildBoundaryNeighbours(ctx.jobs, ctx.grid, B.position, h, fluidOf_);
-    // grad W_bf of every pair, compact per sample: the fluid does not move during the
-    // solves, so every iteration's rate reads them.
-    goff_.resize(nb + 1);
-    std::size_t pairs = 0;
-    for (std::size_t b = 0; b < nb; ++b) {
-        goff_[b] = pairs;
-        pairs += fluidOf_.counts[b];
-    }
-    goff_[nb] = pairs;
-    if (grad_.size() < pairs) grad_.resize(pairs + pairs / 8);
+    transposeFluidLists(ctx);
     const ParticleView P = ctx.particles;
     ctx.kernels.dispatch([&](const auto& K) {
-        ctx.jobs.parallelFor("sph.walls.factor", nb, 1024, [&](IndexRange r, unsigned) {
-            for (std::size_t b = r.begin; b < r.end; ++b) {
-                const auto list = fluidOf_.of(b);
-                if (list.empty()) {
-                    invD_[b] = 0;
-                    kappa_[b] = kappaV_[b] = 0;
-                    full_[b] = 0;
-                    continue;
-                }
+        ctx.jobs.parallelFor("sph.walls.factor", active_.size(), 256, [&](IndexRange r, unsigned) {
+            for (std::size_t a = r.begin; a < r.end; ++a) {
+                const std::uint32_t b = active_[a];
+                const std::size_t begin = goff_[a], end = goff_[a + 1];
                 float rho = rho0 * restWall_[b], S = 0;
-                Vec3f* g = grad_.data() + goff_[b];
-                for (std::size_t t = 0; t < list.size(); ++t) {
-                    const std::uint32_t f = list[t];
+                for (std::size_t t = begin; t < end; ++t) {
+                    const std::uint32_t f = fluid_[t];
                     const Vec3f d = B.position[b] - P.position[f];
                     const float mf = mass[P.phase[f]];
                     rho += mf * K.W(lengthSquared(d));
-                    g[t] = K.gradW(d, length(d));
-                    S += mf * dot(g[t], g[t]);
+                    grad_[t] = K.gradW(d, length(d));
+                    S += mf * dot(grad_[t], grad_[t]);
                 }
                 rho_[b] = rho;
                 invD_[b] = 1.0f / (rho0 * B.volume[b] * std::max(S, diagFloor_));
-                full_[b] = wallCount_[b] + list.size() >= minNeighbours;
+                full_[b] = wallCount_[b] + (end - begin) >= minNeighbours;
             }
         });
         return 0;
     });
 }
 
-float WallConstraints::rate(const ForceContext& ctx, std::size_t b) const {
+// The fluid's boundary lists turned round, in fluid order (deterministic, any thread
+// count): active_ = the samples some fluid particle lists, fluid_ their lists. A sample
+// active last step and not now gets its stiffness, increment and pressure set to 0 (the
+// velocity passes read them through the fluid's lists, which no longer name it, but the
+// warm start would keep them).
+void WallConstraints::transposeFluidLists(const ForceContext& ctx) {
+    const NeighbourLists& L = ctx.boundaryNeighbours;
+    const std::size_t n = ctx.particles.count, nb = kappa_.size();
+    slot_.assign(nb + 1, 0);
+    for (std::size_t f = 0; f < n; ++f)
+        for (const std::uint32_t b : L.of(f)) ++slot_[b];
+    for (const std::uint32_t b : active_)
+        if (slot_[b] == 0) kappa_[b] = kappaV_[b] = inc_[b] = pressure_[b] = 0;
+    active_.clear();
+    goff_.clear();
+    std::size_t pairs = 0;
+    for (std::size_t b = 0; b < nb; ++b) {
+        const std::uint32_t c = slot_[b];
+        if (c == 0) continue;
+        slot_[b] = std::uint32_t(pairs);  // now where b's next entry goes
+        active_.push_back(std::uint32_t(b));
+        goff_.push_back(pairs);
+        pairs += c;
+    }
+    goff_.push_back(pairs);
+    fluid_.resize(pairs);
+    if (grad_.size() < pairs) grad_.resize(pairs + pairs / 8);
+    for (std::size_t f = 0; f < n; ++f)
+        for (const std::uint32_t b : L.of(f)) fluid_[slot_[b]++] = std::uint32_t(f);
+}
+
+float WallConstraints::rate(const ForceContext& ctx, std::size_t a) const {
     const ParticleView& P = ctx.particles;
-    const Vec3f vb = ctx.container.boundary().velocity[b];
-    const auto list = fluidOf_.of(b);
-    const Vec3f* g = grad_.data() + goff_[b];
+    const Vec3f vb = ctx.container.boundary().velocity[active_[a]];
     float r = 0;
-    for (std::size_t t = 0; t < list.size(); ++t) {
-        const std::uint32_t f = list[t];
-        r += mass_[P.phase[f]] * dot(vb - P.velocity[f], g[t]);
+    for (std::size_t t = goff_[a]; t < goff_[a + 1]; ++t) {
+        const std::uint32_t f = fluid_[t];
+        r += mass_[P.phase[f]] * dot(vb - P.velocity[f], grad_[t]);
     }
     return r;
 }
@@ -104,15 +118,12 @@ float WallConstraints::rate(const ForceContext& ctx, std::size_t b) const {
 void WallConstraints::increments(ForceContext& ctx, bool density, float omega) {
     const float dt = ctx.dt, rho0 = rho0_;
     const float* kappa = stiffness(density);
-    ctx.jobs.parallelFor("sph.walls.rate", inc_.size(), 1024, [&](IndexRange r, unsigned) {
-        for (std::size_t b = r.begin; b < r.end; ++b) {
-            if (invD_[b] == 0) {
-                inc_[b] = 0;
-                continue;
-            }
+    ctx.jobs.parallelFor("sph.walls.rate", active_.size(), 256, [&](IndexRange r, unsigned) {
+        for (std::size_t a = r.begin; a < r.end; ++a) {
+            const std::uint32_t b = active_[a];
             float inc;
-            if (density) inc = omega * (rho_[b] + dt * rate(ctx, b) - rho0) * invD_[b] / (dt * dt);
-            else inc = full_[b] ? omega * rate(ctx, b) * invD_[b] / dt : -kappa[b];
+            if (density) inc = omega * (rho_[b] + dt * rate(ctx, a) - rho0) * invD_[b] / (dt * dt);
+            else inc = full_[b] ? omega * rate(ctx, a) * invD_[b] / dt : -kappa[b];
             inc_[b] = std::max(inc, -kappa[b]);
         }
     });
@@ -120,7 +131,7 @@ void WallConstraints::increments(ForceContext& ctx, bool density, float omega) {
 
 void WallConstraints::accumulate(bool density) {
     std::vector<float>& kappa = density ? kappa_ : kappaV_;
-    for (std::size_t b = 0; b < inc_.size(); ++b) kappa[b] += inc_[b];
+    for (const std::uint32_t b : active_) kappa[b] += inc_[b];
 }
 
 void WallConstraints::clear(bool density) { std::ranges::fill(density ? kappa_ : kappaV_, 0.0f); }
@@ -128,20 +139,17 @@ void WallConstraints::clear(bool density) { std::ranges::fill(density ? kappa_ :
 void WallConstraints::warmFilter(ForceContext& ctx, float scale) {
     const float dt = ctx.dt, rho0 = rho0_;
     float* kappa = kappa_.data();
-    ctx.jobs.parallelFor("sph.walls.warm", inc_.size(), 1024, [&](IndexRange r, unsigned) {
-        for (std::size_t b = r.begin; b < r.end; ++b) {
-            if (invD_[b] == 0) {
-                kappa[b] = 0;
-                continue;
-            }
-            const bool compress = rho_[b] + dt * rate(ctx, b) > rho0;
+    ctx.jobs.parallelFor("sph.walls.warm", active_.size(), 256, [&](IndexRange r, unsigned) {
+        for (std::size_t a = r.begin; a < r.end; ++a) {
+            const std::uint32_t b = active_[a];
+            const bool compress = rho_[b] + dt * rate(ctx, a) > rho0;
             kappa[b] = compress ? kappa[b] * scale : 0.0f;
         }
     });
 }
 
 void WallConstraints::updatePressure() {
-    for (std::size_t b = 0; b < pressure_.size(); ++b) pressure_[b] = (kappa_[b] + kappaV_[b]) * rho0_ * rho0_;
+    for (const std::uint32_t b : active_) pressure_[b] = (kappa_[b] + kappaV_[b]) * rho0_ * rho0_;
 }
 
 }  // namespace mn::sph

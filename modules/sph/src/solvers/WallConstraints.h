@@ -27,8 +27,12 @@ namespace mn::sph {
 
 class WallConstraints {
 public:
-    // Per step, after densities: wall-sample lists (from the fluid grid), densities,
-    // diagonals. `mass` per phase; the walls take the liquid's rest density.
+    // Per step, after densities: wall-sample lists, densities, diagonals. The samples
+    // with fluid within h (the active ones) and their fluid lists are the transpose of the
+    // fluid's boundary lists (ctx.boundaryNeighbours), so both sides see the same pairs and
+    // no sample far from the fluid is visited; every per-sample loop runs over the active
+    // ones, and a sample that stops being active has its stiffness set to 0. `mass` per
+    // phase; the walls take the liquid's rest density.
     void prepare(ForceContext& ctx, const float* mass, float rho0, std::uint32_t minNeighbours);
     // Each solve has its own wall stiffness: `density` picks the constant-density
     // solve's (kappa_b), else the divergence solve's (kappaV_b).
@@ -49,11 +53,14 @@ public:
     std::span<const float> pressure() const { return pressure_; }
 
 private:
-    float rate(const ForceContext& ctx, std::size_t b) const;  // D rho_b / Dt
+    float rate(const ForceContext& ctx, std::size_t a) const;  // D rho_b / Dt of active sample a
+    void transposeFluidLists(const ForceContext& ctx);
 
-    NeighbourLists fluidOf_;                 // fluid particles near each boundary particle
-    std::vector<std::size_t> goff_;          // sample b's pairs at grad_[goff_[b], goff_[b+1])
-    std::vector<Vec3f> grad_;                // grad W_bf of this step's pairs
+    // Active samples in ascending b; active_[a]'s fluid particles (ascending) at
+    // fluid_[goff_[a], goff_[a+1]), grad W_bf of those pairs at the same places in grad_.
+    std::vector<std::uint32_t> active_, fluid_, slot_;
+    std::vector<std::size_t> goff_;
+    std::vector<Vec3f> grad_;
     std::vector<float> restWall_;            // sum_b' V_b' W_bb' (rigid walls: computed once)
     std::vector<std::uint32_t> wallCount_;   // boundary neighbours (self included)
     std::vector<float> kappa_, kappaV_, inc_, invD_, rho_, pressure_;
