@@ -11,6 +11,8 @@
 //   kappa_i += (rho*_i - rho0_i) / (dt^2 D_i)   (projected so kappa_i >= 0),
 //   v_i -= dt (sum_j m_j (dk_i + dk_j) grad W_ij + sum_b psi_b dk_i grad W_ib),
 //   until the average of max(rho*_i/rho0_i - 1, 0) is below `tolerance`.
+//   At least minIterations updates; when the error is within the tolerance before the
+//   last of them, it is applied without a rate pass after it (no check could stop earlier).
 // Divergence solve (2015 alg. 2): the same with Drho/Dt (kappaV_i += Drho_i/Dt / (dt D_i))
 //   until the average Drho/Dt / rho0 is below `divergenceTolerance` [1/s]; particles with
 //   less than half a full neighbourhood are left out (free surface).
@@ -264,6 +266,9 @@ public:
             if ((err <= config_.divergenceTolerance && it >= 1) || it >= config_.maxIterations) break;
             applyIncrement(ctx, kappaV_, false, dt);
             ++it;
+            // The error was within the tolerance before this update, which was only taken
+            // to complete the minimum: stop without the rate pass that would check it again.
+            if (err <= config_.divergenceTolerance && it >= 1) break;
         }
         stats_.divergenceIterations = it;
         stats_.divergenceError = err;
@@ -309,6 +314,9 @@ public:
             if ((err <= config_.tolerance && it >= config_.minIterations) || it >= config_.maxIterations) break;
             applyIncrement(ctx, kappa_, true, dt);
             ++it;
+            // As in the divergence solve: the last of the minimum iterations, the error
+            // already within the tolerance, needs no rate pass after it.
+            if (err <= config_.tolerance && it >= config_.minIterations) break;
         }
         stats_.iterations = it;
         stats_.densityError = err;
