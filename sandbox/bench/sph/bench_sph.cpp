@@ -2,10 +2,16 @@
 // 1 and 2 threads. Prints a table and writes CSV (default out/bench/sph.csv).
 //
 //   bench_sph [--csv PATH] [--large] [--steps N] [--only-search] [--sim-seconds S] [--sim-spacing M]
+//             [--reference-seconds S]
 //   --large        also 200k particles
 //   --sim-seconds  run the dam break this long per solver at 50k (time per simulated second)
 //   --sim-spacing  particle spacing of that run [m] (default 0.0117, ~48.5k; 0.0111 ~59k)
+//   --reference-seconds  run scenes/dam_break_reference.json (the reference library's own
+//                  dam break at 59k, its settings) this long with DFSPH on 2 threads, each
+//                  step as long as the limits allow (no 60 Hz frame ends), as that library steps
 //   --steps 0      no step benchmark
+// The simulated-time rows average the density error over every step (the state's, and the
+// solver's final predicted one, which the solve's tolerance bounds).
 // The neighbour search runs with the AVX-512 list tests and, where the CPU has them,
 // again with the baseline (SSE2 or scalar) ones: the `solver` column names which.
 // The steps take the AVX-512 tests where the CPU has them; MN_SPH_NO_AVX512=1 turns
@@ -48,6 +54,9 @@ struct Row {
     std::size_t particles = 0;
     unsigned threads = 0;
     double msPerStep = 0, particleStepsPerSecond = 0, wallPerSimSecond = 0, avgDensityError = 0, neighbours = 0;
+    // Simulated-time rows: the solver's final predicted average density error, averaged
+    // over the steps (what the solve's tolerance bounds; avgDensityError is the state's).
+    double solverDensityError = 0;
     // Median of the single repetitions' or steps' times: a burst of load from other
     // processes moves it less than the mean (msPerStep). 0 where not measured.
     double medianMsPerStep = 0;
@@ -93,10 +102,14 @@ Row searchBench(std::size_t n, unsigned threads, int reps, bool wide) {
     return row;
 }
 
-SceneConfig damBreak(float spacing, const std::string& solver) {
-    const std::filesystem::path file = std::filesystem::path(MN_SOURCE_DIR) / "scenes" / "dam_break.json";
+SceneConfig sceneFile(const char* name) {
+    const std::filesystem::path file = std::filesystem::path(MN_SOURCE_DIR) / "scenes" / name;
     ConfigReader r = ConfigReader::fromFile(file.string());
-    SceneConfig c = readSphConfig(r);
+    return readSphConfig(r);
+}
+
+SceneConfig damBreak(float spacing, const std::string& solver) {
+    SceneConfig c = sceneFile("dam_break.json");
     c.spacing = spacing;
     c.solver.method = solver;
     return c;
@@ -137,30 +150,37 @@ Row stepBench(float spacing, const std::string& solver, unsigned threads, int st
     return row;
 }
 
-// Simulated seconds of the dam break: wall time per simulated second and mean density error.
-Row simBench(float spacing, const std::string& solver, unsigned threads, double seconds) {
+// Simulated seconds of a scene: wall time per simulated second and the density errors
+// averaged over every step. `frames`: in 60 Hz frames, substeps as Simulation::advance takes
+// them (the last two of a frame share what is left of it); else each step as long as the
+// limits allow, as the reference library steps.
+Row simBench(const SceneConfig& scene, const char* bench, unsigned threads, double seconds, bool frames) {
     auto jobs = makeJobSystem(threads);
-    Simulation sim(damBreak(spacing, solver));
+    Simulation sim(scene);
     sim.initialize(*jobs);
-    double err = 0;
-    int frames = 0;
+    double err = 0, solverErr = 0;
+    long steps = 0;
     const auto t0 = Clock::now();
-    for (double t = 0; t < seconds - 1e-9; t += 1.0 / 60) {
-        sim.advance(*jobs, 1.0 / 60);
+    double frameEnd = 1.0 / 60;
+    while (seconds - sim.time() > 1e-9) {
+        if (frames && frameEnd - sim.time() <= 1e-9) frameEnd += 1.0 / 60;
+        sim.stepAdaptive(*jobs, frames ? float(frameEnd - sim.time()) : 1.0f);
         err += sim.diagnostics().avgDensityError;
-        ++frames;
+        solverErr += sim.solver().stats().densityError;
+        ++steps;
     }
     const auto t1 = Clock::now();
     Row row;
-    row.bench = "dam_break_sim";
-    row.solver = solver;
+    row.bench = bench;
+    row.solver = scene.solver.method;
     row.particles = sim.particleCount();
     row.threads = threads;
     row.steps = int(sim.stepCount());
     row.msPerStep = ms(t0, t1) / double(sim.stepCount());
     row.particleStepsPerSecond = double(row.particles) / (row.msPerStep * 1e-3);
-    row.wallPerSimSecond = ms(t0, t1) * 1e-3 / seconds;
-    row.avgDensityError = err / frames;
+    row.wallPerSimSecond = ms(t0, t1) * 1e-3 / sim.time();
+    row.avgDensityError = err / double(steps);
+    row.solverDensityError = solverErr / double(steps);
     return row;
 }
 
@@ -170,8 +190,10 @@ void print(const Row& r) {
     if (r.medianMsPerStep > 0) std::printf(" (median %.2f)", r.medianMsPerStep);
     std::printf("  %10.3g particle-steps/s", r.particleStepsPerSecond);
     if (r.neighbours > 0) std::printf("  %.1f neighbours", r.neighbours);
-    if (r.wallPerSimSecond > 0)
-        std::printf("  %.1f s wall/sim s  avg density err %.3f %%", r.wallPerSimSecond, 100 * r.avgDensityError);
+    if (r.wallPerSimSecond > 0) {
+        std::printf("  %.1f s wall/sim s  avg density err %.4f %%", r.wallPerSimSecond, 100 * r.avgDensityError);
+        if (r.solver == "dfsph") std::printf(" (solver's predicted %.4f %%)", 100 * r.solverDensityError);
+    }
     std::printf("\n");
     std::fflush(stdout);
 }
@@ -181,10 +203,11 @@ int main(int argc, char** argv) {
     std::string csv = "out/bench/sph.csv";
     bool large = false, onlySearch = false;
     int steps = 20;
-    double simSeconds = 0.5;
+    double simSeconds = 0.5, referenceSeconds = 0;
     float simSpacing = 0.0117f;
     const char* usage =
-        "usage: bench_sph [--csv PATH] [--large] [--steps N] [--sim-seconds S] [--sim-spacing M] [--only-search]\n";
+        "usage: bench_sph [--csv PATH] [--large] [--steps N] [--sim-seconds S] [--sim-spacing M] [--only-search]\n"
+        "                 [--reference-seconds S]\n";
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--csv" && i + 1 < argc) csv = argv[++i];
@@ -193,13 +216,16 @@ int main(int argc, char** argv) {
         else if (a == "--steps" && i + 1 < argc) steps = std::atoi(argv[++i]);
         else if (a == "--sim-seconds" && i + 1 < argc) simSeconds = std::atof(argv[++i]);
         else if (a == "--sim-spacing" && i + 1 < argc) simSpacing = float(std::atof(argv[++i]));
+        else if (a == "--reference-seconds" && i + 1 < argc) referenceSeconds = std::atof(argv[++i]);
         else {
             std::fprintf(stderr, "%s", usage);
             return 2;
         }
     }
-    if (steps < 0 || !(simSeconds >= 0) || !(simSpacing >= 0.003f && simSpacing <= 0.05f)) {
-        std::fprintf(stderr, "bench_sph: --steps must be >= 0, --sim-seconds >= 0, --sim-spacing in [0.003, 0.05] m\n%s",
+    if (steps < 0 || !(simSeconds >= 0) || !(referenceSeconds >= 0) || !(simSpacing >= 0.003f && simSpacing <= 0.05f)) {
+        std::fprintf(stderr,
+                     "bench_sph: --steps must be >= 0, --sim-seconds and --reference-seconds >= 0, --sim-spacing in "
+                     "[0.003, 0.05] m\n%s",
                      usage);
         return 2;
     }
@@ -221,17 +247,23 @@ int main(int argc, char** argv) {
                     for (unsigned t : {1u, 2u}) print(rows.emplace_back(stepBench(s, solver, t, steps, 0.1)));
         // --sim-spacing 0.0111: about 59k particles, the size of the reference figure in docs/SPH.md.
         if (simSeconds > 0)
-            for (const char* solver : {"wcsph", "dfsph"}) print(rows.emplace_back(simBench(simSpacing, solver, 2, simSeconds)));
+            for (const char* solver : {"wcsph", "dfsph"})
+                print(rows.emplace_back(simBench(damBreak(simSpacing, solver), "dam_break_sim", 2, simSeconds, true)));
+        // The reference library's dam break with its settings, stepped as it steps (no frame
+        // ends): the figure to set against its 38 s per simulated second (docs/SPH.md).
+        if (referenceSeconds > 0)
+            print(rows.emplace_back(simBench(sceneFile("dam_break_reference.json"), "reference_dam_break_sim", 2,
+                                             referenceSeconds, false)));
     }
     std::filesystem::path path(csv);
     if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
     std::ofstream out(csv);
     out << "bench,solver,particles,threads,steps,ms_per_step,median_ms_per_step,particle_steps_per_s,wall_s_per_sim_s,"
-           "avg_density_error,neighbours\n";
+           "avg_density_error,solver_density_error,neighbours\n";
     for (const Row& r : rows)
         out << r.bench << ',' << r.solver << ',' << r.particles << ',' << r.threads << ',' << r.steps << ','
             << r.msPerStep << ',' << r.medianMsPerStep << ',' << r.particleStepsPerSecond << ',' << r.wallPerSimSecond << ','
-            << r.avgDensityError << ',' << r.neighbours << '\n';
+            << r.avgDensityError << ',' << r.solverDensityError << ',' << r.neighbours << '\n';
     std::printf("wrote %s\n", csv.c_str());
     return 0;
 }
