@@ -144,6 +144,7 @@ public:
                     float* __restrict gx = gx_.data() + off_[i];
                     float* __restrict gy = gy_.data() + off_[i];
                     float* __restrict gz = gz_.data() + off_[i];
+                    std::copy(list.begin(), list.end(), idx_.data() + off_[i]);
                     Vec3f G{}, Gb{};
                     float Sum = 0;  // sum_j m_j |grad W_ij|^2
 #if MN_SPH_SSE2
@@ -476,6 +477,7 @@ private:
             gy_.resize(a + a / 8 + 4);
             gz_.resize(a + a / 8 + 4);
         }
+        if (idx_.size() < a) idx_.resize(a + a / 8);
         if (bg_.size() < b) bg_.resize(b + b / 8);
     }
 
@@ -503,7 +505,7 @@ private:
         const float* __restrict gx = gx_.data() + off_[i];
         const float* __restrict gy = gy_.data() + off_[i];
         const float* __restrict gz = gz_.data() + off_[i];
-        const auto list = ctx.neighbours.of(i);
+        const std::span<const std::uint32_t> list = pairsOf(i);
         float rate;
 #if MN_SPH_SSE2
         {
@@ -569,7 +571,7 @@ private:
                     const float* __restrict gx = gx_.data() + off_[i];
                     const float* __restrict gy = gy_.data() + off_[i];
                     const float* __restrict gz = gz_.data() + off_[i];
-                    const auto list = ctx.neighbours.of(i);
+                    const std::span<const std::uint32_t> list = pairsOf(i);
                     Vec3f a;
                     // Pairs with s_i + s_j = 0 add exact zeros, so no test.
 #if MN_SPH_SSE2
@@ -669,6 +671,12 @@ private:
     // set in prepare(): positions only move in integration, so every pass reuses them.
     std::vector<std::size_t> off_, boff_;
     std::vector<float> gx_, gy_, gz_;
+    // The fluid lists' indices at the same places (idx_[off_[i] + t] = list entry t of i):
+    // the iterations read them as one dense stream, without the lists' stride padding.
+    std::vector<std::uint32_t> idx_;
+    std::span<const std::uint32_t> pairsOf(std::size_t i) const {
+        return {idx_.data() + off_[i], off_[i + 1] - off_[i]};
+    }
     // Gradient correction only: L_i (6 floats, symmetric; Ls_ the smoothing's scratch), its
     // fade w_i, and the uncorrected grad W_ib
     // (gx_.. then hold (L_i + L_j) grad W_ij / 2, bg_ L_i grad W_ib).
