@@ -152,7 +152,7 @@ void checkTank(const Tank& tank, double layerBound, double slopeBound) {
 // and its layers read up to +7 % against that nominal surface, while its slope stays as
 // below.
 TEST_CASE("hydrostatic tank: DFSPH with local gradient correction, layer pressures within 1 % of rho g depth") {
-    // Measured: layers -0.25..+0.41 %, slope +0.48 %, mean speed 1.4 cm/s, floor +6.2 %;
+    // Measured: layers -0.41..+0.42 %, slope +0.44 %, mean speed 1.4 cm/s, floor +2.9 %;
     // four more realisations: layers -0.47..+0.64 %, slopes +0.27..+0.48 %, 1.3-1.8 cm/s.
     Tank tank;
     tank.extra = ", \"divergenceTolerance\": 0.01, \"gradientCorrection\": true, \"gradientSmoothing\": false";
@@ -160,8 +160,8 @@ TEST_CASE("hydrostatic tank: DFSPH with local gradient correction, layer pressur
 }
 
 TEST_CASE("hydrostatic tank: DFSPH with smoothed gradient correction, slope within 1.5 %, layers within 3 %") {
-    // Measured: slope +0.63 %, layers -1.9..+1.3 % (the second layer below the top is the
-    // low one in every realisation), mean speed 0.62 cm/s, floor -3.8 %; four more
+    // Measured: slope +0.88 %, layers -1.6..+0.8 % (the second layer below the top is the
+    // low one in every realisation), mean speed 0.67 cm/s, floor +3.7 %; four more
     // realisations: slopes +0.61..+1.19 %, layers -2.2..+0.95 %, 0.61-0.75 cm/s.
     Tank tank;
     tank.extra = ", \"divergenceTolerance\": 0.01, \"gradientCorrection\": true";
@@ -189,8 +189,8 @@ std::vector<double> waterTankEnergy(bool smoothing, std::initializer_list<double
 }  // namespace
 
 TEST_CASE("gradient correction at water's viscosity: the smoothed L lets the tank calm, the local L_i pumps energy in") {
-    // Measured (2000 particles, 1e-3 Pa s): smoothed 0.034, 0.028 J at 0.37, 1.48 s; local
-    // 0.028, 0.078 J.
+    // Measured (2000 particles, 1e-3 Pa s): smoothed 0.041, 0.031 J at 0.37, 1.48 s; local
+    // 0.026, 0.089 J.
     const std::vector<double> smoothed = waterTankEnergy(true, {0.37, 1.48});
     const std::vector<double> local = waterTankEnergy(false, {0.37, 1.48});
     MESSAGE("kinetic energy smoothed " << smoothed[0] << " -> " << smoothed[1] << " J, local " << local[0] << " -> "
@@ -202,7 +202,7 @@ TEST_CASE("gradient correction at water's viscosity: the smoothed L lets the tan
 }
 
 TEST_CASE("hydrostatic tank: DFSPH without gradient correction, layer pressures within 5 % of rho g depth") {
-    // Measured: layers -1.4..+2.1 %, slope +2.4 %, mean speed 0.6 cm/s, floor +6.0 %; four
+    // Measured: layers -1.4..+2.1 %, slope +2.4 %, mean speed 0.5 cm/s, floor -3.4 %; four
     // more realisations: layers -2.0..+2.5 %, slopes +2.1..+2.8 %. The slope follows the
     // SPH gradient of the settled arrangement (sum_j V_j (y_i - y_j) dW_ij/dy = 0.988).
     Tank tank;

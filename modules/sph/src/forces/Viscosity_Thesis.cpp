@@ -7,9 +7,13 @@
 // acts as mass psi_b = rho0_i V_b (Akinci 2012) with density rho0_i moving at
 // the container's velocity:
 //   a_i += mu_b / rho_i * sum_b V_b (v_b - v_i) lap W(r_ib)
+#include <algorithm>
+#include <cmath>
 #include <type_traits>
 
 #include "minnaert/sph/Force.h"
+#include "PairLanes.h"
+#include "Simd.h"
 
 namespace mn::sph {
 
@@ -34,37 +38,52 @@ public:
         const float cUniform = 0.5f * (mu[only] + mu[only]) * mass[only];
         auto body = [&](IndexRange r, auto uniformTag) {
             constexpr bool kUniform = decltype(uniformTag)::value;
-            // Per pair in three passes (gather, vectorised square roots and divisions,
-            // sum in list order): the same operations in the same order as one loop.
-            PairScratch S(ctx.neighbours.stride);
+            // Per pair w = c_j / rho_j * lap W(r_ij), c_j = (mu_i + mu_j)/2 m_j, and the sum of
+            // (v_j - v_i) w in 4 lanes (PairLanes.h), with r_ij from the lists' |x_i - x_j|^2
+            // (this step's positions).
             for (std::size_t i = r.begin; i < r.end; ++i) {
                 const Vec3f xi = P.position[i], vi = P.velocity[i];
                 const float mui = mu[P.phase[i]];
                 const auto list = ctx.neighbours.of(i);
-                const std::size_t m = list.size();
-                for (std::size_t t = 0; t < m; ++t) {
-                    const std::uint32_t j = list[t];
-                    if constexpr (kUniform) S.b[t] = cUniform;
-                    else S.b[t] = 0.5f * (mui + mu[P.phase[j]]) * mass[P.phase[j]];
-                    S.c[t] = P.density[j];
-                    const Vec3f dv = P.velocity[j] - vi;
-                    S.dx[t] = dv.x;
-                    S.dy[t] = dv.y;
-                    S.dz[t] = dv.z;
-                }
+                const float* r2 = ctx.neighbours.distances2Of(i).data();
+                auto coef = [&](std::uint32_t j) {
+                    if constexpr (kUniform) return cUniform;
+                    else return 0.5f * (mui + mu[P.phase[j]]) * mass[P.phase[j]];
+                };
+                Vec3f sum;
+#if MN_SPH_SSE2
                 {
-                    // |x_i - x_j|^2 as the list build computed it (this step's positions).
-                    const float* __restrict r2 = ctx.neighbours.distances2Of(i).data();
-                    const float* __restrict rho = S.c;
-                    float* __restrict w = S.b;
-                    for (std::size_t t = 0; t < m; ++t) w[t] = w[t] / rho[t] * K.viscosityLaplacian(std::sqrt(r2[t]));
+                    const __m128 vix = _mm_set1_ps(vi.x), viy = _mm_set1_ps(vi.y), viz = _mm_set1_ps(vi.z);
+                    const __m128 h4 = _mm_set1_ps(K.h), visc4 = _mm_set1_ps(K.visc);
+                    __m128 ax = _mm_setzero_ps(), ay = _mm_setzero_ps(), az = _mm_setzero_ps();
+                    forEachGroup(list, [&](std::size_t t, const std::uint32_t* j, std::size_t lanes) {
+                        alignas(16) float d2[4];
+                        for (std::size_t l = 0; l < 4; ++l) d2[l] = r2[t + std::min(l, lanes - 1)];
+                        __m128 X, Y, Z;
+                        gather3(P.velocity, j, X, Y, Z);
+                        const __m128 rho = _mm_setr_ps(P.density[j[0]], P.density[j[1]], P.density[j[2]], P.density[j[3]]);
+                        const __m128 c = _mm_setr_ps(coef(j[0]), coef(j[1]), coef(j[2]), coef(j[3]));
+                        const __m128 rr = _mm_sqrt_ps(_mm_load_ps(d2));
+                        // lap W = visc (h - r) for r < h, else 0 (MuellerKernel::viscosityLaplacian).
+                        const __m128 lap = _mm_and_ps(_mm_cmplt_ps(rr, h4), _mm_mul_ps(visc4, _mm_sub_ps(h4, rr)));
+                        const __m128 w = _mm_and_ps(_mm_mul_ps(_mm_div_ps(c, rho), lap), laneMask(lanes));
+                        ax = _mm_add_ps(ax, _mm_mul_ps(_mm_sub_ps(X, vix), w));
+                        ay = _mm_add_ps(ay, _mm_mul_ps(_mm_sub_ps(Y, viy), w));
+                        az = _mm_add_ps(az, _mm_mul_ps(_mm_sub_ps(Z, viz), w));
+                    });
+                    sum = {sumLanes(ax), sumLanes(ay), sumLanes(az)};
                 }
-                Vec3f sum{};
-                for (std::size_t t = 0; t < m; ++t) {
-                    sum.x += S.dx[t] * S.b[t];
-                    sum.y += S.dy[t] * S.b[t];
-                    sum.z += S.dz[t] * S.b[t];
+#else
+                {
+                    Vec3f acc[4] = {};
+                    for (std::size_t t = 0; t < list.size(); ++t) {
+                        const std::uint32_t j = list[t];
+                        const float w = coef(j) / P.density[j] * K.viscosityLaplacian(std::sqrt(r2[t]));
+                        acc[t & 3] += (P.velocity[j] - vi) * w;
+                    }
+                    sum = (acc[0] + acc[1]) + (acc[2] + acc[3]);
                 }
+#endif
                 if (muB > 0) {
                     for (const std::uint32_t b : ctx.boundaryNeighbours.of(i)) {
                         const Vec3f d = xi - B.position[b];
