@@ -56,7 +56,7 @@ struct Row {
     double msPerStep = 0, particleStepsPerSecond = 0, wallPerSimSecond = 0, avgDensityError = 0, neighbours = 0;
     // Simulated-time rows: the solver's final predicted average density error, averaged
     // over the steps (what the solve's tolerance bounds; avgDensityError is the state's).
-    double solverDensityError = 0;
+    double solverDensityError = -1;  // < 0: not measured (the step rows)
     // Median of the single repetitions' or steps' times: a burst of load from other
     // processes moves it less than the mean (msPerStep). 0 where not measured.
     double medianMsPerStep = 0;
@@ -192,7 +192,8 @@ void print(const Row& r) {
     if (r.neighbours > 0) std::printf("  %.1f neighbours", r.neighbours);
     if (r.wallPerSimSecond > 0) {
         std::printf("  %.1f s wall/sim s  avg density err %.4f %%", r.wallPerSimSecond, 100 * r.avgDensityError);
-        if (r.solver == "dfsph") std::printf(" (solver's predicted %.4f %%)", 100 * r.solverDensityError);
+        if (r.solver == "dfsph" && r.solverDensityError >= 0)
+            std::printf(" (solver's predicted %.4f %%)", 100 * r.solverDensityError);
     }
     std::printf("\n");
     std::fflush(stdout);
@@ -263,7 +264,7 @@ int main(int argc, char** argv) {
     for (const Row& r : rows)
         out << r.bench << ',' << r.solver << ',' << r.particles << ',' << r.threads << ',' << r.steps << ','
             << r.msPerStep << ',' << r.medianMsPerStep << ',' << r.particleStepsPerSecond << ',' << r.wallPerSimSecond << ','
-            << r.avgDensityError << ',' << r.solverDensityError << ',' << r.neighbours << '\n';
+            << r.avgDensityError << ',' << std::max(r.solverDensityError, 0.0) << ',' << r.neighbours << '\n';
     std::printf("wrote %s\n", csv.c_str());
     return 0;
 }
