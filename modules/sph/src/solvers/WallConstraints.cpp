@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "minnaert/sph/NeighbourLists.h"
+
 namespace mn::sph {
 
 void WallConstraints::prepare(ForceContext& ctx, const float* mass, float rho0, std::uint32_t minNeighbours) {

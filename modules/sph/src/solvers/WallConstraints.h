@@ -20,7 +20,6 @@
 #include <span>
 #include <vector>
 
-#include "minnaert/sph/NeighbourLists.h"
 #include "minnaert/sph/PressureSolver.h"
 
 namespace mn::sph {
