@@ -107,9 +107,13 @@ void TbbJobSystem::parallelFor(const char* name, std::size_t n, std::size_t grai
 void TbbJobSystem::run(JobGraph& graph) {
     if (!graph.built()) throw std::logic_error("JobSystem::run: graph not built");
     auto& exec = graph.executor();
-    if (!exec) exec = std::make_unique<TbbExecutor>(graph);
-    auto* e = static_cast<TbbExecutor*>(exec.get());
     impl_->arena.execute([&] {
+        // A flow graph runs its nodes in the arena it was made in: made outside this
+        // arena, the nodes ran in the process's default arena, and the parallelFor
+        // inside a node could not share its chunks with this arena's other thread
+        // (one thread did nearly all the work of a step).
+        if (!exec) exec = std::make_unique<TbbExecutor>(graph);
+        auto* e = static_cast<TbbExecutor*>(exec.get());
         e->start.try_put(tbb::flow::continue_msg());
         e->g.wait_for_all();
     });

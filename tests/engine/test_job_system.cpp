@@ -1,11 +1,16 @@
 #include <doctest/doctest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <random>
 #include <vector>
 
+#include "minnaert/engine/JobGraph.h"
 #include "minnaert/engine/JobSystem.h"
+#include "minnaert/engine/Module.h"
+#include "minnaert/engine/StepTimings.h"
+#include "minnaert/engine/Storage.h"
 
 using namespace mn;
 
@@ -72,4 +77,29 @@ TEST_CASE("nested parallelFor inside a parallelFor completes") {
         jobs.parallelFor("inner", 1000, 100, [&](IndexRange r, unsigned) { total += long(r.size()); });
     });
     CHECK(total.load() == 8000);
+}
+
+TEST_CASE("a parallelFor inside a job-graph node shares its chunks with every thread") {
+    // Each chunk spins ~0.5 ms, so with two threads the second one always takes some:
+    // the graph's nodes must run in the job system's own arena (they once ran in
+    // another, and one thread did all the work of an engine step).
+    TbbJobSystem jobs(2);
+    JobGraph graph;
+    std::atomic<unsigned> seen{0};
+    graph.declareResource("work");
+    graph.add({"spin", {}, {"work"}, [&](SystemContext&) {
+                   jobs.parallelFor("spin.chunks", 32, 1, [&](IndexRange, unsigned worker) {
+                       const auto t0 = std::chrono::steady_clock::now();
+                       while (std::chrono::steady_clock::now() - t0 < std::chrono::microseconds(500)) {
+                       }
+                       seen |= 1u << worker;
+                   });
+               }});
+    StepTimings timings;
+    World world;
+    SystemContext ctx{jobs, world, nullptr, timings};
+    graph.setContext(&ctx);
+    graph.build();
+    for (int run = 0; run < 3; ++run) jobs.run(graph);
+    CHECK(seen.load() == 3u);  // workers 0 and 1 both ran chunks
 }
