@@ -86,6 +86,7 @@ struct PoolOptions {
     float speedOfSound = 0;   // 0: solver default
     std::string air = "{}";   // the "air" object
     std::string timeStep = R"({ "max": 0.002 })";
+    float xsph = 0.05f;       // liquid.xsph
 };
 
 // A box of water at rest (lattice one spacing inside the walls).
@@ -98,11 +99,12 @@ inline std::string poolJson(const PoolOptions& o) {
       "timeStep": %s,
       "container": { "shape": "box", "size": [%g, %g, %g] },
       "fluid": [ { "shape": "box", "min": [%g, %g, %g], "max": [%g, %g, %g] } ],
+      "liquid": { "xsph": %g },
       "air": %s
     })",
                   o.spacing, o.gravity, o.solver, o.speedOfSound, o.timeStep.c_str(), o.width, o.height, o.width,
                   -0.5f * o.width + m, m, -0.5f * o.width + m, 0.5f * o.width - m, o.depth + m, 0.5f * o.width - m,
-                  o.air.c_str());
+                  double(o.xsph), o.air.c_str());
     return buf;
 }
 

@@ -55,6 +55,7 @@ DropRun runDrop(float volumeFraction, bool withDrop, unsigned threads = 2, int f
     test::PoolOptions o;
     o.depth = 0.09f;
     o.height = 0.3f;
+    o.xsph = 0;  // the impact rule's speeds were calibrated without velocity smoothing
     char air[512];
     std::snprintf(air, sizeof air,
                   R"({ "entrainment": {"minImpactSpeed": 1.0, "maxPerStep": 4, "cooldown": 0.25,

@@ -49,33 +49,48 @@ void Container::sampleBox(float spacing, int layers) {
     }
 }
 
-void Container::sampleCylinder(float spacing, int layers) {
+void ringPoints(float r, float s, float y, int row, std::vector<Vec3f>& out) {
     const float pi = std::numbers::pi_v<float>;
+    const int n = std::max(1, int(std::lround(2 * pi * r / s)));
+    // Odd rows turn by half a step, so that rows stack like a lattice's, not in columns.
+    const float turn = row % 2 ? 0.5f : 0.0f;
+    for (int t = 0; t < n; ++t) {
+        const float a = 2 * pi * (float(t) + turn) / float(n);
+        out.push_back({r * std::cos(a), y, r * std::sin(a)});
+    }
+}
+
+void discPoints(float R, float s, float y, int row, std::vector<Vec3f>& out) {
+    // A centre point and rings out to R - s/2 (half a spacing inside the wall), the
+    // radial step as close to s as fits.
+    const float outer = R - 0.5f * s;
+    const int K = std::max(0, int(std::lround(outer / s)));
+    out.push_back({0, y, 0});
+    for (int k = 1; k <= K; ++k) ringPoints(outer * float(k) / float(K), s, y, row, out);
+}
+
+// The cylinder continues the rings on which cylinder fluid blocks are laid out
+// (ringPoints, SceneConfig.h): side layers at r = R + (l + 1/2) s over every height row
+// y = (j + 1/2) s of the fluid and the layers below the floor (and above the lid);
+// floor and lid layers at y = -(l + 1/2) s (H + (l + 1/2) s) on the fluid's discs. A square lattice cut by the curved wall left gaps of up to a
+// spacing there, and the liquid at rest kept running into them.
+void Container::sampleCylinder(float spacing, int layers) {
+    const float R = config_.radius, H = config_.height, s = spacing;
+    const int rows = std::max(1, int(std::lround(H / s)));
+    const int below = layers, above = config_.closed ? layers : 0;
     for (int layer = 0; layer < layers; ++layer) {
-        const float o = (float(layer) + 0.5f) * spacing;
-        const float R = config_.radius + o, y0 = -o, H = config_.height + 2 * o;
-        const int ny = std::max(1, int(std::lround(H / spacing)));
-        const int nt = std::max(6, int(std::lround(2 * pi * R / spacing)));
-        for (int j = 0; j <= ny; ++j)
-            for (int t = 0; t < nt; ++t) {
-                const float a = 2 * pi * (float(t) + 0.5f * float(j % 2)) / float(nt);
-                boundary_.local.push_back({R * std::cos(a), y0 + H * float(j) / float(ny), R * std::sin(a)});
-            }
-        // Caps: concentric rings out to (not including) the side ring.
-        const int nr = std::max(1, int(std::lround(R / spacing)));
-        for (int cap = 0; cap < (config_.closed ? 2 : 1); ++cap) {
-            const float y = cap == 0 ? y0 : y0 + H;
-            boundary_.local.push_back({0, y, 0});
-            for (int k = 1; k < nr; ++k) {
-                const float r = R * float(k) / float(nr);
-                const int n = std::max(6, int(std::lround(2 * pi * r / spacing)));
-                for (int t = 0; t < n; ++t) {
-                    const float a = 2 * pi * float(t) / float(n);
-                    boundary_.local.push_back({r * std::cos(a), y, r * std::sin(a)});
-                }
-            }
+        const float r = R + (float(layer) + 0.5f) * s;
+        for (int j = -below; j < rows + above; ++j) {
+            const float y = (float(j) + 0.5f) * s;
+            ringPoints(r, s, y, j, boundary_.local);
         }
     }
+    for (int cap = 0; cap < (config_.closed ? 2 : 1); ++cap)
+        for (int layer = 0; layer < layers; ++layer) {
+            const int j = cap == 0 ? -1 - layer : rows + layer;
+            const float y = (float(j) + 0.5f) * s;
+            discPoints(R, s, y, j, boundary_.local);
+        }
 }
 
 void Container::init(JobSystem& jobs, const ContainerConfig& config, float spacing, const Kernels& kernels,

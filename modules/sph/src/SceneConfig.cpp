@@ -1,6 +1,7 @@
 #include "minnaert/sph/SceneConfig.h"
 
 #include <cmath>
+#include <numbers>
 
 namespace mn::sph {
 
@@ -29,6 +30,7 @@ SolverConfig readSolver(ConfigReader r) {
     s.tolerance = float(r.number("tolerance", s.tolerance, {.min = 1e-6, .max = 0.5}));
     s.divergenceTolerance =
         float(r.number("divergenceTolerance", s.divergenceTolerance, {.min = 1e-6, .max = 1000}));
+    s.maxErrorFactor = float(r.number("maxErrorFactor", s.maxErrorFactor, {.min = 1, .max = 1e6}));
     s.minIterations = r.integer("minIterations", s.minIterations, {.min = 0, .max = 1000});
     s.maxIterations = r.integer("maxIterations", s.maxIterations, {.min = 1, .max = 10000});
     s.relaxation = float(r.number("relaxation", s.relaxation, {.min = 0.05, .max = 1.0}));
@@ -134,16 +136,38 @@ SceneConfig readSphConfig(ConfigReader& scene) {
     L.particleMass = float(liquid.number("particleMass", 0, {.min = 0, .max = 1e6}));
     L.viscosity = float(liquid.number("viscosity", 1.0e-3, {.min = 0, .max = 1e4}));
     L.stiffness = float(liquid.number("stiffness", 0, {.min = 0, .max = 1e10}));
+    const double xsph = liquid.number("xsph", 0.05, {.min = 0, .max = 1});
     liquid.finish();
     c.forces.push_back({"gravity", {}});
     ForceSpec visc{"viscosity", {}};
     visc.parameters.numbers["boundaryViscosity"] = c.container.boundaryViscosity;
     c.forces.push_back(visc);
+    if (xsph > 0) {
+        ForceSpec x{"xsph", {}};
+        x.parameters.numbers["coefficient"] = xsph;
+        c.forces.push_back(x);
+    }
     return c;
 }
 
 std::vector<Vec3f> blockPoints(const FluidBlock& b, float s, const Container& container) {
     std::vector<Vec3f> pts;
+    if (b.shape == BlockShape::Cylinder) {
+        // Rings (discPoints) on rows (k + 1/2) s above the base, which continue a cylinder
+        // container's boundary layers when the block fills it.
+        const int rows = int(std::floor(b.height / s + 1e-3f));
+        std::vector<Vec3f> disc;
+        for (int j = 0; j < rows; ++j) {
+            disc.clear();
+            discPoints(b.radius, s, (float(j) + 0.5f) * s, j, disc);
+            for (const Vec3f& d : disc) {
+                const Vec3f p = b.center + d;
+                if (!container.insideLocal(container.transform().applyInverse(p), 0.5f * s - 1e-4f * s)) continue;
+                pts.push_back(p);
+            }
+        }
+        return pts;
+    }
     Vec3f lo, hi;
     if (b.shape == BlockShape::Box) {
         lo = b.min;

@@ -213,8 +213,8 @@ void Simulation::step(JobSystem& jobs, float dt) {
     stageEmit(jobs);
     stageGrid(jobs);
     stageDensity(jobs);
-    stageDivergence(jobs, dt);
     stageForces(jobs, dt);
+    stageDivergence(jobs, dt);
     stagePressure(jobs, dt);
     stageIntegrate(jobs, dt);
 }
@@ -363,14 +363,6 @@ void Simulation::stageDensity(JobSystem& jobs) {
     times_.density += msSince(t0);
 }
 
-void Simulation::stageDivergence(JobSystem& jobs, float dt) {
-    const auto t0 = Clock::now();
-    MN_TRACE_ZONE(trace_, "sph.divergence");
-    ForceContext ctx = context(jobs, dt);
-    solver_->beforeForces(ctx);
-    times_.divergence += msSince(t0);
-}
-
 void Simulation::stageForces(JobSystem& jobs, float dt) {
     const auto t0 = Clock::now();
     MN_TRACE_ZONE(trace_, "sph.forces");
@@ -383,15 +375,23 @@ void Simulation::stageForces(JobSystem& jobs, float dt) {
     times_.forces += msSince(t0);
 }
 
-void Simulation::stagePressure(JobSystem& jobs, float dt) {
+void Simulation::stageDivergence(JobSystem& jobs, float dt) {
     const auto t0 = Clock::now();
-    MN_TRACE_ZONE(trace_, "sph.pressure");
+    MN_TRACE_ZONE(trace_, "sph.divergence");
     ForceContext ctx = context(jobs, dt);
     const ParticleView P = ctx.particles;
     jobs.parallelFor("sph.predictVelocity", P.count, 16384, [&](IndexRange r, unsigned) {
         for (std::size_t i = r.begin; i < r.end; ++i) P.velocity[i] += P.acceleration[i] * dt;
     });
-    solver_->afterForces(ctx);
+    solver_->divergenceSolve(ctx);
+    times_.divergence += msSince(t0);
+}
+
+void Simulation::stagePressure(JobSystem& jobs, float dt) {
+    const auto t0 = Clock::now();
+    MN_TRACE_ZONE(trace_, "sph.pressure");
+    ForceContext ctx = context(jobs, dt);
+    solver_->pressureSolve(ctx);
     times_.pressure += msSince(t0);
 }
 

@@ -19,15 +19,16 @@ void SphModule::registerWith(Registry& registry) {
     registry.addSystem(Phase::Step, {"sph.density", {"sph.grid", "sph.container", "particles.position"},
                                      {"particles.density"}, [sim](SystemContext& c) { sim->stageDensity(c.jobs); }});
     // depends on: sph.density (densities, DFSPH factors).
-    registry.addSystem(Phase::Step, {"sph.divergence", {"sph.grid", "particles.density"}, {"particles.velocity"},
-                                     [sim](SystemContext& c) { sim->stageDivergence(c.jobs, float(c.dt)); }});
-    // depends on: sph.divergence (velocity), sph.density.
     registry.addSystem(Phase::Step, {"sph.forces", {"sph.grid", "particles.position", "particles.velocity",
                                                     "particles.density"},
                                      {"particles.acceleration"},
                                      [sim](SystemContext& c) { sim->stageForces(c.jobs, float(c.dt)); }});
-    // depends on: sph.forces (acceleration).
-    registry.addSystem(Phase::Step, {"sph.pressure", {"sph.grid", "particles.acceleration"},
+    // depends on: sph.forces (acceleration): v += dt a, then the divergence solve.
+    registry.addSystem(Phase::Step, {"sph.divergence", {"sph.grid", "particles.density", "particles.acceleration"},
+                                     {"particles.velocity"},
+                                     [sim](SystemContext& c) { sim->stageDivergence(c.jobs, float(c.dt)); }});
+    // depends on: sph.divergence (velocity).
+    registry.addSystem(Phase::Step, {"sph.pressure", {"sph.grid", "particles.density"},
                                      {"particles.velocity", "particles.pressure"},
                                      [sim](SystemContext& c) { sim->stagePressure(c.jobs, float(c.dt)); }});
     // depends on: sph.pressure (velocity).

@@ -13,11 +13,13 @@ namespace mn::sph {
 // Creators (defined in their own files).
 std::unique_ptr<Force> makeGravity(const ForceParameters&);
 std::unique_ptr<Force> makeViscosityThesis(const ForceParameters&);
+std::unique_ptr<Force> makeViscosityXsph(const ForceParameters&);
 
 const std::vector<ForceMethod>& forceMethods() {
     static const std::vector<ForceMethod> table = {
         {"gravity", &makeGravity, "a = g on every particle"},
         {"viscosity", &makeViscosityThesis, "thesis 3.13, physical sign, averaged phase viscosities"},
+        {"xsph", &makeViscosityXsph, "XSPH velocity smoothing (Monaghan 1989), same-phase pairs"},
         {"surfaceTension", &twophase::makeSurfaceTensionThesis, "thesis 3.14-3.18 colour-field surface tension"},
         {"buoyancy", &twophase::makeBuoyancyThesis, "thesis 3.21 buoyancy on air particles (points up)"},
     };

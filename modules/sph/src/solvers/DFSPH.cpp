@@ -1,35 +1,40 @@
 // Divergence-free SPH (Bender & Koschier 2015, "Divergence-free smoothed particle
-// hydrodynamics"; 2017 TVCG version), written with a pressure-like stiffness
-// kappa = p / rho^2 so that the pressure acceleration is the symmetric
-//   a_i = - sum_j m_j (kappa_i + kappa_j) grad W_ij - sum_b psi_b kappa_i grad W_ib   (2015 eq. 7/8 form)
-// with walls as Akinci 2012 boundary particles (psi_b = rho0_i V_b).
+// hydrodynamics"; 2017 TVCG version) in number-density form, so that phases of any mass
+// ratio share one projection (Solenthaler & Pajarola 2008, "Density contrast SPH
+// interfaces"; Ott & Schnetter 2003).
 //
-// Factor (2015 eq. 8, multi-mass form):
-//   D_i = |sum_j m_j grad W_ij + sum_b psi_b grad W_ib|^2 + m_i sum_j m_j |grad W_ij|^2
-// Density rate:  Drho_i/Dt = sum_j m_j (v_i - v_j).grad W_ij + sum_b psi_b (v_i - v_b).grad W_ib
-// Constant-density solve (2015 alg. 3): rho*_i = rho_i + dt Drho_i/Dt,
-//   kappa_i += (rho*_i - rho0_i) / (dt^2 D_i)   (projected so kappa_i >= 0),
-//   v_i -= dt (sum_j m_j (dk_i + dk_j) grad W_ij + sum_b psi_b dk_i grad W_ib),
-//   until the average of max(rho*_i/rho0_i - 1, 0) is below `tolerance`.
-//   At least minIterations updates; when the error is within the tolerance before the
-//   last of them, it is applied without a rate pass after it (no check could stop earlier).
-// Divergence solve (2015 alg. 2): the same with Drho/Dt (kappaV_i += Drho_i/Dt / (dt D_i))
-//   until the average Drho/Dt / rho0 is below `divergenceTolerance` [1/s]; particles with
-//   less than half a full neighbourhood are left out (free surface).
-// Both warm-start from the previous step's kappa (columns sph.kappa, sph.kappaV); the
-// constant-density solve keeps warmStartScale (0.5) of it, and only where the particle
-// is predicted to compress, as SPlisHSPlasH's DFSPH does (a full warm start kept the
-// stiffness of expanded particles and the resting tank never calmed: docs/SPH.md).
+// Constraint of particle i: its number density delta_i = sum_j W_ij (self included)
+//   + sum_b phi_b W_ib (walls, phi_b = V_b / V0) stays at the rest value delta0 = 1 / V0,
+// the same for every phase (all phases share the lattice spacing), so that neither
+// phase's density reads the other's mass (rho_i = m_i delta_i).
+// Multiplier lambda_i = p_i / delta_i^2 [Pa m^6]; velocity change (S&P 2008 eq. 6 form,
+// the transpose J^T of the constraint gradient):
+//   dv_i = -dt / M_i [ sum_j (lambda_i + lambda_j) grad W_ij + sum_b (phi_b lambda_i + lambda_b) grad W_ib ]
+// with M_i the phase's inertia (PhaseParams::inertia, the particle mass unless set: air
+// carries the added mass of the liquid it displaces, docs/TWOPHASE.md) and lambda_b the
+// wall samples' multipliers (solvers/WallConstraints.h; 0 with solver.wallPressure off).
+// Rate: D delta_i / Dt = sum_j (v_i - v_j) . grad W_ij + sum_b phi_b (v_i - v_b) . grad W_ib.
+// A change of multipliers dlambda changes the predicted constraints by -dt^2 J M^-1 J^T
+// dlambda, symmetric whatever the masses; its diagonal
+//   D_i = |G_i|^2 / M_i + sum_j |grad W_ij|^2 / M_j,  G_i = sum_j grad W_ij + sum_b phi_b grad W_ib
+// is the Jacobi step (2015 eq. 8 in this form). For one phase it is the mass-weighted
+// DFSPH of the 2015 paper exactly (lambda = m^2 kappa), rounded differently.
+//   Constant-density solve (2015 alg. 3): until the average of max(delta*_i / delta0 - 1, 0),
+//     delta* = delta + dt D delta/Dt, is below `tolerance`.
+//   Divergence solve (2015 alg. 2): until the average max(D delta/Dt, 0) / delta0 is below
+//     `divergenceTolerance` [1/s]; particles with less than half a full neighbourhood are
+//     left out (free surface).
+// Both also stop only when no particle's error is above maxErrorFactor times the tolerance.
+// Both warm-start from the previous step's multipliers (columns sph.kappa, sph.kappaV).
 // Walls (solver.wallPressure, default): the boundary particles near the fluid are
-// constraints of their own with stiffness kappa_b (solvers/WallConstraints.h), so the
-// wall terms above read sum_b psi_b (kappa_i + kappa_b) grad W_ib and the wall
-// samples' rates join the solve; off, kappa_b = 0 (Akinci's pressure mirrored once).
-// The pressure column is p_i = (kappa_i + kappaV_i) rho_i^2; boundaryPressure() gives
-// p_b = (kappa_b + kappaV_b) rho0^2 of the boundary particles.
-// Speed: the factor pass keeps grad W of every pair (positions move only in
-// integration), and the iterations read them 4 pairs at a time (docs/SPH.md).
+// constraints of their own (Band et al. 2018); off, lambda_b = 0 (Akinci's pressure mirrored
+// once). The pressure column is p_i = (lambda_i + lambdaV_i) delta_i^2.
+// Speed: the factor pass keeps grad W of every pair (positions move only in integration),
+// and the passes read them 4 pairs at a time (PairLanes.h; the scalar build sums in the
+// same lane order, bit for bit).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <span>
 #include <type_traits>
@@ -46,17 +51,9 @@ namespace mn::sph {
 
 namespace {
 
-// 1 / D_i, the Jacobi diagonal of particle i from G = sum_j m_j grad W_ij, Gb = sum_b psi_b
-// grad W_ib and Sum = sum_j m_j |grad W_ij|^2: the rate row (G + Gb) times the velocity
-// column (G + mirror Gb), plus m_i Sum (0 where D vanishes).
-inline float inverseDiagonal(Vec3f G, Vec3f Gb, float Sum, float mi, float mirror) {
-    const float D = dot(G + Gb, G + Gb * mirror) + mi * Sum;
-    return D > 1e-20f ? 1.0f / D : 0.0f;
-}
-
-struct ErrSum {
-    double sum = 0;
-    std::size_t n = 0;
+struct Sums {
+    double a = 0, b = 0, err = 0;  // two inner products and the error sum
+    Sums operator+(const Sums& o) const { return {a + o.a, b + o.b, err + o.err}; }
 };
 
 class Dfsph final : public PressureSolver {
@@ -71,7 +68,7 @@ public:
         uniform_ = singlePhase(P, &only_);
         invD_.resize(n);
         full_.resize(n);
-        inc_.resize(n);
+        delta_.resize(n);
         kappa_ = ctx.table.column<float>("sph.kappa").data();
         kappaV_ = ctx.table.column<float>("sph.kappaV").data();
         layoutPairs(ctx);
@@ -79,14 +76,12 @@ public:
         const float h = ctx.kernels.supportRadius, s = ctx.spacing;
         const float expected = 4.0f / 3.0f * std::numbers::pi_v<float> * std::pow(h / s, 3.0f);
         const std::uint32_t minNeighbours = std::uint32_t(0.5f * expected);
-        const float mirror = mirror_;
         ctx.kernels.dispatch([&](const auto& K) {
             ctx.jobs.parallelFor("sph.dfsph.factor", n, 512, [&](IndexRange r, unsigned) {
-                const float mOnly = mass_[only_];
+                const float invOnly = invMass_[only_];
                 PairScratch S(ctx.neighbours.stride);
                 for (std::size_t i = r.begin; i < r.end; ++i) {
                     const Vec3f xi = P.position[i];
-                    const float rho0i = rho0_[P.phase[i]];
                     const auto list = ctx.neighbours.of(i);
                     const std::size_t m = list.size();
                     // grad W_ij of every pair, kept for all passes of this step: the factors in
@@ -103,7 +98,7 @@ public:
                     float* __restrict gz = gz_.data() + off_[i];
                     std::copy(list.begin(), list.end(), idx_.data() + off_[i]);
                     Vec3f G{}, Gb{};
-                    float Sum = 0;  // sum_j m_j |grad W_ij|^2
+                    float Sum = 0;  // sum_j |grad W_ij|^2 / M_j
 #if MN_SPH_SSE2
                     {
                         const __m128 xx = _mm_set1_ps(xi.x), xy = _mm_set1_ps(xi.y), xz = _mm_set1_ps(xi.z);
@@ -132,16 +127,16 @@ public:
                                     gz[t + l] = e[8 + l];
                                 }
                             }
-                            __m128 mj;
-                            if (uniform_) mj = _mm_set1_ps(mOnly);
-                            else mj = _mm_setr_ps(mass_[P.phase[j[0]]], mass_[P.phase[j[1]]], mass_[P.phase[j[2]]],
-                                                  mass_[P.phase[j[3]]]);
+                            __m128 im;
+                            if (uniform_) im = _mm_set1_ps(invOnly);
+                            else im = _mm_setr_ps(invMass_[P.phase[j[0]]], invMass_[P.phase[j[1]]],
+                                                  invMass_[P.phase[j[2]]], invMass_[P.phase[j[3]]]);
                             const __m128 keep = laneMask(lanes);
-                            Gx = _mm_add_ps(Gx, _mm_and_ps(_mm_mul_ps(wx, mj), keep));
-                            Gy = _mm_add_ps(Gy, _mm_and_ps(_mm_mul_ps(wy, mj), keep));
-                            Gz = _mm_add_ps(Gz, _mm_and_ps(_mm_mul_ps(wz, mj), keep));
+                            Gx = _mm_add_ps(Gx, _mm_and_ps(wx, keep));
+                            Gy = _mm_add_ps(Gy, _mm_and_ps(wy, keep));
+                            Gz = _mm_add_ps(Gz, _mm_and_ps(wz, keep));
                             const __m128 w2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(wx, wx), _mm_mul_ps(wy, wy)), _mm_mul_ps(wz, wz));
-                            S4 = _mm_add_ps(S4, _mm_and_ps(_mm_mul_ps(mj, w2), keep));
+                            S4 = _mm_add_ps(S4, _mm_and_ps(_mm_mul_ps(im, w2), keep));
                         };
                         forEachGroup(list, group);
                         G = {sumLanes(Gx), sumLanes(Gy), sumLanes(Gz)};
@@ -156,9 +151,9 @@ public:
                             gx[t] = w.x;
                             gy[t] = w.y;
                             gz[t] = w.z;
-                            const float mj = uniform_ ? mOnly : mass_[P.phase[list[t]]];
-                            Gl[t & 3] += w * mj;
-                            Sl[t & 3] += mj * dot(w, w);
+                            const float im = uniform_ ? invOnly : invMass_[P.phase[list[t]]];
+                            Gl[t & 3] += w;
+                            Sl[t & 3] += im * dot(w, w);
                         }
                         G = (Gl[0] + Gl[1]) + (Gl[2] + Gl[3]);
                         Sum = (Sl[0] + Sl[1]) + (Sl[2] + Sl[3]);
@@ -170,144 +165,270 @@ public:
                         const std::uint32_t b = blist[t];
                         const Vec3f d = xi - B.position[b];
                         bg[t] = K.gradW(d, length(d));
-                        Gb += bg[t] * (rho0i * B.volume[b]);
+                        Gb += bg[t] * (B.volume[b] * restNumber_);
                     }
-                    invD_[i] = inverseDiagonal(G, Gb, Sum, mass_[P.phase[i]], mirror);
+                    invD_[i] = inverseDiagonal(G + Gb, Sum, invMass_[P.phase[i]]);
                     full_[i] = m + blist.size() >= minNeighbours;
+                    delta_[i] = P.density[i] / mass_[P.phase[i]];
                 }
             });
             return 0;
         });
         if (config_.gradientCorrection) correctGradients(ctx);
-        if (config_.wallPressure) walls_.prepare(ctx, mass_, rho0_[kLiquid], minNeighbours);
+        else if (bgu_.size() < bg_.size()) bgu_.resize(bg_.size());
+        if (config_.wallPressure) walls_.prepare(ctx, invMass_, restNumber_, minNeighbours);
     }
 
     std::span<const float> boundaryPressure() const override { return walls_.pressure(); }
 
-    void beforeForces(ForceContext& ctx) override {
+    void divergenceSolve(ForceContext& ctx) override {
         stats_.divergenceIterations = 0;
         stats_.divergenceError = 0;
         if (!config_.divergenceSolve) return;
-        const ParticleView P = ctx.particles;
-        const std::size_t n = P.count;
-        const float dt = ctx.dt;
-        if (config_.warmStart) {
-            applyCorrection(ctx, kappaV_, false, dt);
-        } else {
-            std::fill(kappaV_, kappaV_ + n, 0.0f);
-            walls_.clear(false);
-        }
-        int it = 0;
         float err = 0;
-        const float omega = config_.relaxation;
-        for (;;) {
-            // Pass A: density rate and stiffness increment.
-            const ErrSum e = withMass([&](auto uniformTag) {
-                return parallelReduce(
-                    ctx.jobs, "sph.dfsph.divergenceRate", n, 512, ErrSum{}, partials_,
-                    [&](IndexRange r) {
-                        ErrSum l;
-                        for (std::size_t i = r.begin; i < r.end; ++i) {
-                            const float rate = full_[i] ? densityRate<decltype(uniformTag)::value>(ctx, i) : 0.0f;
-                            // Projected (kappaV >= 0): an expanding particle only gives back stiffness.
-                            const float inc = omega * rate * invD_[i] / dt;
-                            inc_[i] = full_[i] ? std::max(inc, -kappaV_[i]) : -kappaV_[i];
-                            l.sum += double(std::max(rate, 0.0f) / rho0_[P.phase[i]]);
-                            ++l.n;
-                        }
-                        return l;
-                    },
-                    [](ErrSum a, ErrSum b) { return ErrSum{a.sum + b.sum, a.n + b.n}; });
-            });
-            if (config_.wallPressure) walls_.increments(ctx, false, omega);
-            err = e.n ? float(e.sum / double(e.n)) : 0.0f;
-            if ((err <= config_.divergenceTolerance && it >= 1) || it >= config_.maxIterations) break;
-            applyIncrement(ctx, kappaV_, false, dt);
-            ++it;
-            // The error was within the tolerance before this update, which was only taken
-            // to complete the minimum: stop without the rate pass that would check it again.
-            if (err <= config_.divergenceTolerance && it >= 1) break;
-        }
-        stats_.divergenceIterations = it;
+        stats_.divergenceIterations = solve(ctx, false, &err);
         stats_.divergenceError = err;
     }
 
-    void afterForces(ForceContext& ctx) override {
+    void pressureSolve(ForceContext& ctx) override {
         const ParticleView P = ctx.particles;
-        const std::size_t n = P.count;
-        const float dt = ctx.dt;
-        if (config_.warmStart) {
-            warmFilter(ctx, kappa_, config_.warmStartScale);
-            if (config_.wallPressure) walls_.warmFilter(ctx, config_.warmStartScale);
-            applyCorrection(ctx, kappa_, true, dt);
-        } else {
-            std::fill(kappa_, kappa_ + n, 0.0f);
-            walls_.clear(true);
-        }
-        int it = 0;
         float err = 0;
-        const float invDt2 = 1.0f / (dt * dt);
-        const float omega = config_.relaxation;
-        for (;;) {
-            const ErrSum e = withMass([&](auto uniformTag) {
-                return parallelReduce(
-                    ctx.jobs, "sph.dfsph.densityPredict", n, 512, ErrSum{}, partials_,
-                    [&](IndexRange r) {
-                        ErrSum l;
-                        for (std::size_t i = r.begin; i < r.end; ++i) {
-                            const float rho0i = rho0_[P.phase[i]];
-                            const float predicted =
-                                P.density[i] + dt * densityRate<decltype(uniformTag)::value>(ctx, i);
-                            const float excess = predicted - rho0i;
-                            inc_[i] = std::max(omega * excess * invD_[i] * invDt2, -kappa_[i]);
-                            l.sum += double(std::max(excess, 0.0f) / rho0i);
-                            ++l.n;
-                        }
-                        return l;
-                    },
-                    [](ErrSum a, ErrSum b) { return ErrSum{a.sum + b.sum, a.n + b.n}; });
-            });
-            if (config_.wallPressure) walls_.increments(ctx, true, omega);
-            err = e.n ? float(e.sum / double(e.n)) : 0.0f;
-            if ((err <= config_.tolerance && it >= config_.minIterations) || it >= config_.maxIterations) break;
-            applyIncrement(ctx, kappa_, true, dt);
-            ++it;
-            // As in the divergence solve: the last of the minimum iterations, the error
-            // already within the tolerance, needs no rate pass after it.
-            if (err <= config_.tolerance && it >= config_.minIterations) break;
-        }
-        stats_.iterations = it;
+        stats_.iterations = solve(ctx, true, &err);
         stats_.densityError = err;
-        ctx.jobs.parallelFor("sph.dfsph.pressure", n, 4096, [&](IndexRange r, unsigned) {
+        ctx.jobs.parallelFor("sph.dfsph.pressure", P.count, 4096, [&](IndexRange r, unsigned) {
             for (std::size_t i = r.begin; i < r.end; ++i)
-                P.pressure[i] = (kappa_[i] + kappaV_[i]) * P.density[i] * P.density[i];
+                P.pressure[i] = (kappa_[i] + kappaV_[i]) * delta_[i] * delta_[i];
         });
-        if (config_.wallPressure) walls_.updatePressure();
+        if (config_.wallPressure) walls_.updatePressure(ctx);
     }
 
 private:
+    static float inverseDiagonal(Vec3f G, float Sum, float invMi) {
+        const float D = invMi * dot(G, G) + Sum;
+        return D > 1e-30f ? 1.0f / D : 0.0f;
+    }
+    // One projection (density: the constant-density solve, else the divergence solve) by
+    // relaxed projected Jacobi (Bender & Koschier 2015, alg. 2 and 3; IISPH's omega);
+    // returns the updates made and the final average error in *errOut.
+    // Each update: the rate pass (J, every row's predicted excess r_i), the increment
+    //   dlambda_i = max(omega r_i / (dt^2 D_i), -lambda_i)   (projected: lambda >= 0),
+    // and the velocity pass (v -= dt M^-1 J^T dlambda). It stops when the average excess is
+    // within the tolerance and no particle's exceeds maxErrorFactor times it (a local
+    // collapse left over by an average-only criterion kicks the particles apart in the next
+    // step: that is the noise of water at rest), after at least minIterations updates;
+    // when the error is within the tolerance before the last of them, that update is
+    // applied without a rate pass after it (no check could stop earlier).
+    int solve(ForceContext& ctx, bool density, float* errOut) {
+        const ParticleView P = ctx.particles;
+        const std::size_t n = P.count;
+        const float dt = ctx.dt, invDt2 = 1.0f / (dt * dt);
+        const bool walls = config_.wallPressure;
+        float* lam = density ? kappa_ : kappaV_;
+        float* lamB = walls ? walls_.multipliers(density).data() : nullptr;
+        const std::size_t nb = walls ? walls_.size() : 0;
+        const std::span<const std::uint32_t> activeWalls = walls ? walls_.active() : std::span<const std::uint32_t>{};
+        const float tolerance = density ? config_.tolerance : config_.divergenceTolerance;
+        const float maxError = tolerance * config_.maxErrorFactor;
+        const int minIt = density ? config_.minIterations : 1;
+        const float omega = config_.relaxation;
+        // Error of row i from its excess r: density max(r, 0) / delta0, divergence
+        // max(r, 0) / (dt delta0) [1/s]; averaged over the fluid particles.
+        const float errScale = density ? 1.0f / restNumber_ : 1.0f / (dt * restNumber_);
+        const double errNorm = n ? 1.0 / double(n) : 0.0;
+        inc_.resize(n);
+        q_.resize(n);
+        incB_.assign(nb, 0.0f);
+        qB_.assign(nb, 0.0f);
+
+        // Warm start: the last step's multipliers. The constant-density solve keeps
+        // warmStartScale of them, and only where the particle is predicted to compress (as
+        // SPlisHSPlasH's DFSPH does: a full warm start kept the pressure of expanded
+        // particles and a resting tank never calmed); the divergence solve keeps them all.
+        if (!config_.warmStart) {
+            std::fill(lam, lam + n, 0.0f);
+            for (const std::uint32_t b : activeWalls) lamB[b] = 0;
+        } else if (density) {
+            jacobian(ctx, P.velocity, true, q_.data(), qB_.data());
+            const float scale = config_.warmStartScale;
+            ctx.jobs.parallelFor("sph.dfsph.warm", n, 4096, [&](IndexRange r, unsigned) {
+                for (std::size_t i = r.begin; i < r.end; ++i)
+                    lam[i] = delta_[i] + dt * q_[i] > restNumber_ ? lam[i] * scale : 0.0f;
+            });
+            for (const std::uint32_t b : activeWalls)
+                lamB[b] = walls_.number(b) + dt * qB_[b] > restNumber_ ? lamB[b] * scale : 0.0f;
+        }
+        if (config_.warmStart) transpose(ctx, lam, lamB, P.velocity, -dt);
+
+        int it = 0;
+        float err = 0;
+        for (;;) {
+            jacobian(ctx, P.velocity, true, q_.data(), qB_.data());
+            const Sums e = parallelReduce(
+                ctx.jobs, "sph.dfsph.increment", n, 2048, Sums{}, partials_,
+                [&](IndexRange r) {
+                    Sums l;
+                    for (std::size_t i = r.begin; i < r.end; ++i) {
+                        float res, inc;
+                        if (density) {
+                            res = delta_[i] + dt * q_[i] - restNumber_;
+                            inc = omega * res * invD_[i] * invDt2;
+                        } else {
+                            res = full_[i] ? dt * q_[i] : 0.0f;
+                            inc = full_[i] ? omega * res * invD_[i] * invDt2 : -lam[i];
+                        }
+                        inc_[i] = std::max(inc, -lam[i]);
+                        const float ei = std::max(res, 0.0f) * errScale;
+                        l.err += double(ei);
+                        l.a = std::max(l.a, double(ei));
+                    }
+                    return l;
+                },
+                [](Sums a, const Sums& b) { return Sums{std::max(a.a, b.a), 0, a.err + b.err}; });
+            for (const std::uint32_t b : activeWalls) {
+                float inc;
+                if (density) inc = omega * (walls_.number(b) + dt * qB_[b] - restNumber_) * walls_.inverseDiagonal(b) * invDt2;
+                else inc = walls_.full(b) ? omega * dt * qB_[b] * walls_.inverseDiagonal(b) * invDt2 : -lamB[b];
+                incB_[b] = std::max(inc, -lamB[b]);
+            }
+            err = float(e.err * errNorm);
+            const bool within = err <= tolerance && float(e.a) <= maxError;
+            if ((within && it >= minIt) || it >= config_.maxIterations) break;
+            transpose(ctx, inc_.data(), walls ? incB_.data() : nullptr, P.velocity, -dt);
+            ctx.jobs.parallelFor("sph.dfsph.accumulate", n, 4096, [&](IndexRange r, unsigned) {
+                for (std::size_t i = r.begin; i < r.end; ++i) lam[i] += inc_[i];
+            });
+            for (const std::uint32_t b : activeWalls) lamB[b] += incB_[b];
+            ++it;
+            if (within && it >= minIt) break;
+        }
+        *errOut = err;
+        return it;
+    }
+
+    // out_i = M_i^-1 [sum_j (s_i + s_j) grad W_ij + sum_b (phi_b s_i + sB_b) grad W_ib], or,
+    // with scale != 0, out_i += scale * (that) (the velocity change of multipliers s).
+    // sB null: no wall multipliers.
+    void transpose(ForceContext& ctx, const float* s, const float* sB, Vec3f* out, float scale) {
+        const ParticleView P = ctx.particles;
+        const BoundaryParticles& B = ctx.container.boundary();
+        const float rn = restNumber_;
+        withUniform([&](auto uniformTag) {
+            constexpr bool kUniform = decltype(uniformTag)::value;
+            ctx.jobs.parallelFor("sph.dfsph.velocity", P.count, 512, [&](IndexRange r, unsigned) {
+                for (std::size_t i = r.begin; i < r.end; ++i) {
+                    const float si = s[i];
+                    const float* __restrict gx = gx_.data() + off_[i];
+                    const float* __restrict gy = gy_.data() + off_[i];
+                    const float* __restrict gz = gz_.data() + off_[i];
+                    const std::span<const std::uint32_t> list = pairsOf(i);
+                    Vec3f a;
+                    // Pairs with s_i + s_j = 0 add exact zeros, so no test.
+#if MN_SPH_SSE2
+                    {
+                        const __m128 si4 = _mm_set1_ps(si);
+                        __m128 ax = _mm_setzero_ps(), ay = _mm_setzero_ps(), az = _mm_setzero_ps();
+                        forEachGroup(list, [&](std::size_t t, const std::uint32_t* j, std::size_t lanes) {
+                            const __m128 sj = _mm_setr_ps(s[j[0]], s[j[1]], s[j[2]], s[j[3]]);
+                            const __m128 c = _mm_and_ps(_mm_add_ps(si4, sj), laneMask(lanes));
+                            ax = _mm_add_ps(ax, _mm_mul_ps(_mm_loadu_ps(gx + t), c));
+                            ay = _mm_add_ps(ay, _mm_mul_ps(_mm_loadu_ps(gy + t), c));
+                            az = _mm_add_ps(az, _mm_mul_ps(_mm_loadu_ps(gz + t), c));
+                        });
+                        a = {sumLanes(ax), sumLanes(ay), sumLanes(az)};
+                    }
+#else
+                    {
+                        Vec3f acc[4] = {};
+                        for (std::size_t t = 0; t < list.size(); ++t)
+                            acc[t & 3] += Vec3f{gx[t], gy[t], gz[t]} * (si + s[list[t]]);
+                        a = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+                    }
+#endif
+                    const auto blist = ctx.boundaryNeighbours.of(i);
+                    const Vec3f* __restrict bg = bg_.data() + boff_[i];
+                    const Vec3f* __restrict bgu = bgu_.data() + boff_[i];
+                    const bool corrected = config_.gradientCorrection;
+                    for (std::size_t t = 0; t < blist.size(); ++t) {
+                        const std::uint32_t b = blist[t];
+                        a += bg[t] * (B.volume[b] * rn * si);
+                        if (sB) a += (corrected ? bgu[t] : bg[t]) * sB[b];
+                    }
+                    const float im = kUniform ? invMass_[only_] : invMass_[P.phase[i]];
+                    if (scale != 0.0f) out[i] += a * (im * scale);
+                    else out[i] = a * im;
+                }
+            });
+            return 0;
+        });
+    }
+
+    // Rates of every row for velocities v: out_i = sum_j (v_i - v_j) . grad W_ij +
+    // sum_b phi_b (v_i - v_b) . grad W_ib, outB_b = sum_f (v_b - v_f) . grad W_bf, with
+    // the walls' own velocities v_b when `moving`, else 0 (the response to a change).
+    void jacobian(ForceContext& ctx, const Vec3f* v, bool moving, float* out, float* outB) {
+        const ParticleView P = ctx.particles;
+        const BoundaryParticles& B = ctx.container.boundary();
+        const float rn = restNumber_;
+        ctx.jobs.parallelFor("sph.dfsph.rate", P.count, 512, [&](IndexRange r, unsigned) {
+            for (std::size_t i = r.begin; i < r.end; ++i) {
+                const Vec3f vi = v[i];
+                const float* __restrict gx = gx_.data() + off_[i];
+                const float* __restrict gy = gy_.data() + off_[i];
+                const float* __restrict gz = gz_.data() + off_[i];
+                const std::span<const std::uint32_t> list = pairsOf(i);
+                float rate;
+#if MN_SPH_SSE2
+                {
+                    const __m128 vix = _mm_set1_ps(vi.x), viy = _mm_set1_ps(vi.y), viz = _mm_set1_ps(vi.z);
+                    __m128 acc = _mm_setzero_ps();
+                    forEachGroup(list, [&](std::size_t t, const std::uint32_t* j, std::size_t lanes) {
+                        __m128 X, Y, Z;
+                        gather3(v, j, X, Y, Z);
+                        const __m128 dx = _mm_sub_ps(vix, X), dy = _mm_sub_ps(viy, Y), dz = _mm_sub_ps(viz, Z);
+                        // dot(v_i - v_j, grad W_ij) as (x x + y y) + z z.
+                        const __m128 d = _mm_add_ps(
+                            _mm_add_ps(_mm_mul_ps(dx, _mm_loadu_ps(gx + t)), _mm_mul_ps(dy, _mm_loadu_ps(gy + t))),
+                            _mm_mul_ps(dz, _mm_loadu_ps(gz + t)));
+                        acc = _mm_add_ps(acc, _mm_and_ps(d, laneMask(lanes)));
+                    });
+                    rate = sumLanes(acc);
+                }
+#else
+                {
+                    float acc[4] = {};
+                    for (std::size_t t = 0; t < list.size(); ++t)
+                        acc[t & 3] += dot(vi - v[list[t]], Vec3f{gx[t], gy[t], gz[t]});
+                    rate = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+                }
+#endif
+                const auto blist = ctx.boundaryNeighbours.of(i);
+                const Vec3f* __restrict bg = bg_.data() + boff_[i];
+                for (std::size_t t = 0; t < blist.size(); ++t) {
+                    const std::uint32_t b = blist[t];
+                    const Vec3f vb = moving ? B.velocity[b] : Vec3f{};
+                    rate += B.volume[b] * rn * dot(vi - vb, bg[t]);
+                }
+                out[i] = rate;
+            }
+        });
+        if (config_.wallPressure) walls_.rates(ctx, v, moving, outB);
+    }
+
     // Kernel-gradient correction (solver.gradientCorrection; Bonet & Lok 1999, eq. 27):
     //   M_i = -sum_j V_j grad W_ij (x_i - x_j)^T - sum_b V_b grad W_ib (x_i - x_b)^T,
     // which is I for an exact first moment; L_i = M_i^-1 makes sum_j V_j (f_j - f_i) L_i
     // grad W_ij exact for linear f. Every fluid pair reads (L_i + L_j) grad W_ij / 2, in the
-    // rates and in the force
-    //   a_i = -sum_j m_j (kappa_i + kappa_j) (L_i + L_j)/2 grad W_ij
-    //         - sum_b psi_b (kappa_i L_i + kappa_b) grad W_ib,
-    // antisymmetric pair by pair (momentum conserved) with the projection symmetric; the
-    // wall pairs read L_i grad W_ib where kappa_i acts and the plain grad W_ib where the wall
-    // sample's kappa_b does (WallConstraints' own rows are uncorrected). D_i is the same
-    // formula in the corrected gradients.
+    // rates and in the velocity change, antisymmetric pair by pair (momentum conserved) with
+    // the projection symmetric; the wall pairs read L_i grad W_ib where lambda_i acts and the
+    // plain grad W_ib where the wall sample's lambda_b does (WallConstraints' own rows are
+    // uncorrected). D_i is the same formula in the corrected gradients.
     // Where M_i is far from I (free surface, sparse neighbourhoods) L_i fades to I:
-    // L = I + w (M^-1 - I), w = 1 for max |M - I| <= 0.1, 0 from 0.3 on (a fade from 0.02
-    // to 0.06 calmed the resting tank, 0.8 against 1.3 cm/s, but left its slope at +1.4 %).
+    // L = I + w (M^-1 - I), w = 1 for max |M - I| <= 0.1, 0 from 0.3 on.
     // Neither form is energy-conserving (the corrected force is not the gradient of the
-    // density it constrains). The local L_i pumps energy into a low-viscosity flow: the
-    // hydrostatic stiffness behind it turns the particle-to-particle spread of L into work
-    // (docs/SPH.md: resting_tank.json at water viscosity). gradientSmoothing (default)
-    // replaces L_i by the average of L over i and its neighbours, weighted by their fade w
-    // (w = 0 everywhere around: L_i kept); that spread gone, the tank's energy decays as
-    // uncorrected, at the price of the first moment's exactness (slope +0.6..+1.2 % where
-    // local L_i gives +0.3..+0.5 %).
+    // density it constrains). The local L_i pumps energy into a low-viscosity flow (the
+    // hydrostatic stiffness turns the particle-to-particle spread of L into work);
+    // gradientSmoothing (default) replaces L_i by the average of L over i and its
+    // neighbours, weighted by their fade w (w = 0 everywhere around: L_i kept).
     void correctGradients(ForceContext& ctx) {
         const ParticleView P = ctx.particles;
         const BoundaryParticles& B = ctx.container.boundary();
@@ -329,7 +450,7 @@ private:
                 };
                 for (std::size_t t = 0; t < list.size(); ++t) {
                     const std::uint32_t j = list[t];
-                    add({gx[t], gy[t], gz[t]}, xi - P.position[j], mass_[P.phase[j]] / P.density[j]);
+                    add({gx[t], gy[t], gz[t]}, xi - P.position[j], 1.0f / delta_[j]);
                 }
                 const auto blist = ctx.boundaryNeighbours.of(i);
                 const Vec3f* bg = bg_.data() + boff_[i];
@@ -372,11 +493,10 @@ private:
             return Vec3f{L[0] * v.x + L[1] * v.y + L[2] * v.z, L[1] * v.x + L[3] * v.y + L[4] * v.z,
                          L[2] * v.x + L[4] * v.y + L[5] * v.z};
         };
-        const float mirror = mirror_;
+        const float rn = restNumber_;
         ctx.jobs.parallelFor("sph.dfsph.correction.pairs", n, 512, [&](IndexRange r, unsigned) {
             for (std::size_t i = r.begin; i < r.end; ++i) {
                 const float* Li = L_.data() + 6 * i;
-                const float rho0i = rho0_[P.phase[i]];
                 const auto list = ctx.neighbours.of(i);
                 float* gx = gx_.data() + off_[i];
                 float* gy = gy_.data() + off_[i];
@@ -388,9 +508,8 @@ private:
                     const Vec3f w{gx[t], gy[t], gz[t]};
                     const Vec3f a = (apply(Li, w) + apply(L_.data() + 6 * j, w)) * 0.5f;
                     gx[t] = a.x; gy[t] = a.y; gz[t] = a.z;
-                    const float mj = mass_[P.phase[j]];
-                    G += a * mj;
-                    Sum += mj * dot(a, a);
+                    G += a;
+                    Sum += invMass_[P.phase[j]] * dot(a, a);
                 }
                 const auto blist = ctx.boundaryNeighbours.of(i);
                 Vec3f* bg = bg_.data() + boff_[i];
@@ -398,18 +517,22 @@ private:
                 for (std::size_t t = 0; t < blist.size(); ++t) {
                     bgu[t] = bg[t];
                     bg[t] = apply(Li, bg[t]);
-                    Gb += bg[t] * (rho0i * B.volume[blist[t]]);
+                    Gb += bg[t] * (B.volume[blist[t]] * rn);
                 }
-                invD_[i] = inverseDiagonal(G, Gb, Sum, mass_[P.phase[i]], mirror);
+                invD_[i] = inverseDiagonal(G + Gb, Sum, invMass_[P.phase[i]]);
             }
         });
     }
 
     void loadPhases(const ForceContext& ctx) {
         for (std::size_t p = 0; p < kPhaseCount; ++p) {
-            mass_[p] = ctx.phases.phase[p].particleMass;
-            rho0_[p] = ctx.phases.phase[p].restDensity;
+            const PhaseParams& ph = ctx.phases.phase[p];
+            mass_[p] = ph.particleMass;
+            const float inertia = ph.inertia > 0 ? ph.inertia : ph.particleMass;
+            invMass_[p] = inertia > 0 ? 1.0f / inertia : 0.0f;
         }
+        // Rest number density 1 / V0: every phase's mass is rho0 V0 (Simulation::initialize).
+        restNumber_ = ctx.phases.phase[kLiquid].restDensity / mass_[kLiquid];
     }
 
     // Compact per-pair layout (the lists' entries without their stride's padding):
@@ -438,211 +561,41 @@ private:
         if (bg_.size() < b) bg_.resize(b + b / 8);
     }
 
-    // f(std::true_type) when every particle has one phase (per-pair masses are then
-    // that phase's), else f(std::false_type).
+    // f(std::true_type) when every particle has one phase (the per-particle inertia is
+    // then that phase's), else f(std::false_type).
     template <class F>
-    auto withMass(F&& f) const -> decltype(f(std::true_type{})) {
+    auto withUniform(F&& f) const -> decltype(f(std::true_type{})) {
         if (uniform_) return f(std::true_type{});
         return f(std::false_type{});
     }
 
-    // Fluid pairs in groups of 4 (list entries t..t+3 in lanes 0..3), each lane summed in
-    // list order and the lanes added as (l0 + l1) + (l2 + l3): deterministic, the same on
-    // any thread count. A last partial group repeats its last index in the unused lanes,
-    // whose terms are masked to +0 (adding +0 leaves every partial sum as it was).
-    template <bool kUniform>
-#if defined(__GNUC__)
-    [[gnu::always_inline]]
-#endif
-    float densityRate(const ForceContext& ctx, std::size_t i) const {
-        const ParticleView& P = ctx.particles;
-        const BoundaryParticles& B = ctx.container.boundary();
-        const Vec3f vi = P.velocity[i];
-        const float mOnly = mass_[only_];
-        const float* __restrict gx = gx_.data() + off_[i];
-        const float* __restrict gy = gy_.data() + off_[i];
-        const float* __restrict gz = gz_.data() + off_[i];
-        const std::span<const std::uint32_t> list = pairsOf(i);
-        float rate;
-#if MN_SPH_SSE2
-        {
-            const __m128 vix = _mm_set1_ps(vi.x), viy = _mm_set1_ps(vi.y), viz = _mm_set1_ps(vi.z);
-            __m128 acc = _mm_setzero_ps();
-            auto group = [&](std::size_t t, const std::uint32_t* j, __m128 keep) {
-                __m128 X, Y, Z;
-                gather3(P.velocity, j, X, Y, Z);
-                const __m128 dx = _mm_sub_ps(vix, X), dy = _mm_sub_ps(viy, Y), dz = _mm_sub_ps(viz, Z);
-                // m_j dot(v_i - v_j, grad W_ij), dot as (x x + y y) + z z.
-                const __m128 d = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, _mm_loadu_ps(gx + t)), _mm_mul_ps(dy, _mm_loadu_ps(gy + t))),
-                                            _mm_mul_ps(dz, _mm_loadu_ps(gz + t)));
-                __m128 mj;
-                if constexpr (kUniform) mj = _mm_set1_ps(mOnly);
-                else mj = _mm_setr_ps(mass_[P.phase[j[0]]], mass_[P.phase[j[1]]], mass_[P.phase[j[2]]], mass_[P.phase[j[3]]]);
-                acc = _mm_add_ps(acc, _mm_and_ps(_mm_mul_ps(mj, d), keep));
-            };
-            forEachGroup(list, [&](std::size_t t, const std::uint32_t* j, std::size_t lanes) {
-                group(t, j, laneMask(lanes));
-            });
-            rate = sumLanes(acc);
-        }
-#else
-        {
-            float acc[4] = {};
-            for (std::size_t t = 0; t < list.size(); ++t) {
-                const std::uint32_t j = list[t];
-                const float mj = kUniform ? mOnly : mass_[P.phase[j]];
-                acc[t & 3] += mj * dot(vi - P.velocity[j], Vec3f{gx[t], gy[t], gz[t]});
-            }
-            rate = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-        }
-#endif
-        const float rho0i = rho0_[P.phase[i]];
-        const auto blist = ctx.boundaryNeighbours.of(i);
-        const Vec3f* __restrict bg = bg_.data() + boff_[i];
-        for (std::size_t t = 0; t < blist.size(); ++t) {
-            const std::uint32_t b = blist[t];
-            rate += rho0i * B.volume[b] * dot(vi - B.velocity[b], bg[t]);
-        }
-        return rate;
-    }
-
-    // v_i -= dt (sum_j m_j (s_i + s_j) grad W_ij + sum_b psi_b s_i grad W_ib) for stiffness s
-    // (fluid pairs in lanes as in densityRate); with wall stiffness sB (null: walls off)
-    // the wall term is sum_b psi_b (s_i + sB_b) grad W_ib. With `accumulate`, also
-    // kappa_i += s_i (kappa is not read here).
-    void velocityChange(ForceContext& ctx, const float* s, const float* sB, float dt, float* accumulate) {
-        if (config_.gradientCorrection) velocityChange<true>(ctx, s, sB, dt, accumulate);
-        else velocityChange<false>(ctx, s, sB, dt, accumulate);
-    }
-    // kCorrect: the wall's sB term reads the uncorrected grad W_ib (bgu_); see correctGradients.
-    template <bool kCorrect>
-    void velocityChange(ForceContext& ctx, const float* s, const float* sB, float dt, float* accumulate) {
-        const ParticleView P = ctx.particles;
-        const BoundaryParticles& B = ctx.container.boundary();
-        withMass([&](auto uniformTag) {
-            constexpr bool kUniform = decltype(uniformTag)::value;
-            ctx.jobs.parallelFor("sph.dfsph.velocity", P.count, 512, [&](IndexRange r, unsigned) {
-                const float mOnly = mass_[only_];
-                for (std::size_t i = r.begin; i < r.end; ++i) {
-                    const float si = s[i];
-                    const float* __restrict gx = gx_.data() + off_[i];
-                    const float* __restrict gy = gy_.data() + off_[i];
-                    const float* __restrict gz = gz_.data() + off_[i];
-                    const std::span<const std::uint32_t> list = pairsOf(i);
-                    Vec3f a;
-                    // Pairs with s_i + s_j = 0 add exact zeros, so no test.
-#if MN_SPH_SSE2
-                    {
-                        const __m128 si4 = _mm_set1_ps(si);
-                        __m128 ax = _mm_setzero_ps(), ay = _mm_setzero_ps(), az = _mm_setzero_ps();
-                        auto group = [&](std::size_t t, const std::uint32_t* j, __m128 keep) {
-                            __m128 mj;
-                            if constexpr (kUniform) mj = _mm_set1_ps(mOnly);
-                            else mj = _mm_setr_ps(mass_[P.phase[j[0]]], mass_[P.phase[j[1]]], mass_[P.phase[j[2]]],
-                                                  mass_[P.phase[j[3]]]);
-                            const __m128 sj = _mm_setr_ps(s[j[0]], s[j[1]], s[j[2]], s[j[3]]);
-                            const __m128 c = _mm_and_ps(_mm_mul_ps(mj, _mm_add_ps(si4, sj)), keep);
-                            ax = _mm_add_ps(ax, _mm_mul_ps(_mm_loadu_ps(gx + t), c));
-                            ay = _mm_add_ps(ay, _mm_mul_ps(_mm_loadu_ps(gy + t), c));
-                            az = _mm_add_ps(az, _mm_mul_ps(_mm_loadu_ps(gz + t), c));
-                        };
-                        forEachGroup(list, [&](std::size_t t, const std::uint32_t* j, std::size_t lanes) {
-                            group(t, j, laneMask(lanes));
-                        });
-                        a = {sumLanes(ax), sumLanes(ay), sumLanes(az)};
-                    }
-#else
-                    {
-                        Vec3f acc[4] = {};
-                        for (std::size_t t = 0; t < list.size(); ++t) {
-                            const std::uint32_t j = list[t];
-                            const float c = (kUniform ? mOnly : mass_[P.phase[j]]) * (si + s[j]);
-                            acc[t & 3] += Vec3f{gx[t], gy[t], gz[t]} * c;
-                        }
-                        a = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-                    }
-#endif
-                    const auto blist = ctx.boundaryNeighbours.of(i);
-                    const Vec3f* __restrict bg = bg_.data() + boff_[i];
-                    if (sB) {
-                        const float rho0i = rho0_[P.phase[i]], sim = si * mirror_;
-                        if constexpr (kCorrect) {
-                            const Vec3f* __restrict bgu = bgu_.data() + boff_[i];
-                            for (std::size_t t = 0; t < blist.size(); ++t) {
-                                const float psi = rho0i * B.volume[blist[t]];
-                                a += bg[t] * (psi * sim) + bgu[t] * (psi * sB[blist[t]]);
-                            }
-                        } else {
-                            for (std::size_t t = 0; t < blist.size(); ++t) {
-                                const std::uint32_t b = blist[t];
-                                a += bg[t] * (rho0i * B.volume[b] * (sim + sB[b]));
-                            }
-                        }
-                    } else if (si != 0) {
-                        const float psiS = rho0_[P.phase[i]] * si * mirror_;
-                        for (std::size_t t = 0; t < blist.size(); ++t) a += bg[t] * (psiS * B.volume[blist[t]]);
-                    }
-                    P.velocity[i] -= a * dt;
-                    if (accumulate) accumulate[i] += si;
-                }
-            });
-            return 0;
-        });
-    }
-    // `density`: the constant-density solve (kappa, walls' kappa_b), else the divergence
-    // solve (kappaV, walls' kappaV_b).
-    void applyCorrection(ForceContext& ctx, float* kappa, bool density, float dt) {
-        velocityChange(ctx, kappa, config_.wallPressure ? walls_.stiffness(density) : nullptr, dt, nullptr);
-    }
-    void applyIncrement(ForceContext& ctx, float* kappa, bool density, float dt) {
-        velocityChange(ctx, inc_.data(), config_.wallPressure ? walls_.inc() : nullptr, dt, kappa);
-        if (config_.wallPressure) walls_.accumulate(density);
-    }
-
-    // Warm start of the constant-density solve: kappa_i *= scale where rho_i + dt Drho_i/Dt
-    // > rho0 (predicted to compress), else 0.
-    void warmFilter(ForceContext& ctx, float* kappa, float scale) {
-        const ParticleView P = ctx.particles;
-        const float dt = ctx.dt;
-        withMass([&](auto uniformTag) {
-            ctx.jobs.parallelFor("sph.dfsph.warm", P.count, 512, [&](IndexRange r, unsigned) {
-                for (std::size_t i = r.begin; i < r.end; ++i) {
-                    const bool compress =
-                        P.density[i] + dt * densityRate<decltype(uniformTag)::value>(ctx, i) > rho0_[P.phase[i]];
-                    kappa[i] = compress ? kappa[i] * scale : 0.0f;
-                }
-            });
-            return 0;
-        });
-    }
-
     SolverConfig config_;
     WallConstraints walls_;
-    float mass_[kPhaseCount]{}, rho0_[kPhaseCount]{};
+    float mass_[kPhaseCount]{}, invMass_[kPhaseCount]{};
+    float restNumber_ = 0;  // delta0 = 1 / V0 [1/m^3]
     bool uniform_ = false;
     std::uint8_t only_ = kLiquid;
-    std::vector<float> invD_, inc_;
+    std::vector<float> invD_, delta_;
     std::vector<std::uint8_t> full_;
-    std::vector<ErrSum> partials_;
+    std::vector<Sums> partials_;
+    // Increments and rates (fluid rows; B: wall samples, indexed by b).
+    std::vector<float> inc_, q_, incB_, qB_;
     // grad W_ij of this step's pairs (x, y, z apart) and grad W_ib of its boundary pairs,
     // set in prepare(): positions only move in integration, so every pass reuses them.
     std::vector<std::size_t> off_, boff_;
     std::vector<float> gx_, gy_, gz_;
     // The fluid lists' indices at the same places (idx_[off_[i] + t] = list entry t of i):
-    // the iterations read them as one dense stream, without the lists' stride padding.
+    // the passes read them as one dense stream, without the lists' stride padding.
     std::vector<std::uint32_t> idx_;
     std::span<const std::uint32_t> pairsOf(std::size_t i) const {
         return {idx_.data() + off_[i], off_[i + 1] - off_[i]};
     }
     // Gradient correction only: L_i (6 floats, symmetric; Ls_ the smoothing's scratch), its
-    // fade w_i, and the uncorrected grad W_ib
-    // (gx_.. then hold (L_i + L_j) grad W_ij / 2, bg_ L_i grad W_ib).
+    // fade w_i, and the uncorrected grad W_ib (gx_.. then hold (L_i + L_j) grad W_ij / 2,
+    // bg_ L_i grad W_ib); without the correction bgu_ is unused (bg_ is read instead).
     std::vector<float> L_, Ls_, fade_;
     std::vector<Vec3f> bgu_;
     std::vector<Vec3f> bg_;
-    // Boundary pressure term kappa_i psi_b grad W (no mirrored kappa_b; 2 was tried:
-    // less wall penetration but 33 % too high hydrostatic pressure and more noise).
-    float mirror_ = 1.0f;
     float* kappa_ = nullptr;
     float* kappaV_ = nullptr;
 };

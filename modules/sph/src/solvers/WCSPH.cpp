@@ -21,7 +21,7 @@ public:
     WeaklyCompressible(const SolverConfig& c, bool tait) : config_(c), tait_(tait) {}
     const char* name() const override { return tait_ ? "tait" : "wcsph"; }
 
-    void afterForces(ForceContext& ctx) override {
+    void pressureSolve(ForceContext& ctx) override {
         const ParticleView P = ctx.particles;
         float mass[kPhaseCount], rho0[kPhaseCount], k[kPhaseCount];
         for (std::size_t p = 0; p < kPhaseCount; ++p) {

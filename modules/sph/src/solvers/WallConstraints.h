@@ -2,16 +2,15 @@
 // Wall samples as constraints of the DFSPH projection (after Band et al. 2018,
 // "Pressure boundaries for implicit incompressible SPH", ACM TOG 37(2): boundary
 // samples get pressure values of their own). Each boundary particle b near the fluid
-// is a density constraint like a fluid particle, fixed in place:
-//   rho_b = rho0 sum_b' V_b' W_bb' + sum_f m_f W_bf          (b' boundary, f fluid)
-//   D rho_b / Dt = sum_f m_f (v_b - v_f) . grad W_bf
-// and its stiffness kappa_b pushes the fluid symmetrically with the fluid's own:
-//   v_f -= dt sum_b psi_b (kappa_f + kappa_b) grad W_fb,   psi_b = rho0 V_b.
-// This is the gradient of the constraint set (the fluid's density depends on x_f,
-// so does the wall sample's), so the projection stays symmetric and cannot add
-// energy. The Jacobi diagonal of b is psi_b sum_f m_f |grad W_bf|^2, floored at
-// half that of a flat-wall sample under a fluid lattice so that a sample the fluid
-// only grazes takes no huge steps.
+// is a number-density constraint like a fluid particle, fixed in place:
+//   delta_b = sum_b' phi_b' W_bb' + sum_f W_bf          (b' boundary, f fluid; phi = V_b / V0)
+//   D delta_b / Dt = sum_f (v_b - v_f) . grad W_bf
+// Its multiplier lambda_b enters the fluid's velocity change with the fluid's own,
+//   v_f -= dt / M_f sum_b (phi_b lambda_f + lambda_b) grad W_fb,
+// the transpose of the constraint gradient (J^T), so the projection J M^-1 J^T stays
+// symmetric and adds no energy (M_f the fluid particle's inertia). The Jacobi diagonal of
+// b is sum_f |grad W_bf|^2 / M_f, floored at half that of a flat-wall sample under a fluid
+// lattice so that a sample the fluid only grazes takes no huge steps.
 // What it fixes (docs/SPH.md): with the fluid's pressure mirrored once (Akinci
 // 2012), a wall pushes half as hard as fluid would, so the first fluid layer needs
 // about twice the hydrostatic pressure (+72-79 % measured) and fluid at side walls
@@ -26,33 +25,31 @@ namespace mn::sph {
 
 class WallConstraints {
 public:
-    // Per step, after densities: wall-sample lists, densities, diagonals. The samples
-    // with fluid within h (the active ones) and their fluid lists are the transpose of the
-    // fluid's boundary lists (ctx.boundaryNeighbours), so both sides see the same pairs and
-    // no sample far from the fluid is visited; every per-sample loop runs over the active
-    // ones, and a sample that stops being active has its stiffness set to 0. `mass` per
-    // phase; the walls take the liquid's rest density.
-    void prepare(ForceContext& ctx, const float* mass, float rho0, std::uint32_t minNeighbours);
-    // Each solve has its own wall stiffness: `density` picks the constant-density
-    // solve's (kappa_b), else the divergence solve's (kappaV_b).
-    // Stiffness increments into inc() for the current fluid velocities:
-    // density solve (rho*_b - rho0) / (dt^2 D_b), divergence solve (D rho_b/Dt) / (dt D_b);
-    // projected so that kappa + inc >= 0.
-    void increments(ForceContext& ctx, bool density, float omega);
-    void accumulate(bool density);  // kappa += inc
-    void clear(bool density);       // kappa = 0
-    // Warm start of the density solve: keep scale * kappa_b where the sample is
-    // predicted to compress, else 0.
-    void warmFilter(ForceContext& ctx, float scale);
-    // p_b = (kappa_b + kappaV_b) rho0^2 [Pa] for every boundary particle (0 away from fluid).
-    void updatePressure();
+    // Per step, after densities: wall-sample lists, number densities, diagonals. The
+    // samples with fluid within h (the active ones) and their fluid lists are the
+    // transpose of the fluid's boundary lists (ctx.boundaryNeighbours), so both sides see
+    // the same pairs and no sample far from the fluid is visited; every per-sample loop
+    // runs over the active ones, and a sample that stops being active has its multipliers
+    // set to 0. `invMass` per phase (1 / inertia); `restNumber` the rest number density 1 / V0.
+    void prepare(ForceContext& ctx, const float* invMass, float restNumber, std::uint32_t minNeighbours);
 
-    const float* stiffness(bool density) const { return density ? kappa_.data() : kappaV_.data(); }
-    const float* inc() const { return inc_.data(); }
+    // D delta_b / Dt for the fluid velocities v (with the walls' own velocity when
+    // `moving`, else the walls at rest: the response to a velocity change) into out[b].
+    void rates(const ForceContext& ctx, const Vec3f* v, bool moving, float* out) const;
+
+    // Active samples (ascending b) and per-sample data indexed by b.
+    std::span<const std::uint32_t> active() const { return active_; }
+    float number(std::uint32_t b) const { return delta_[b]; }     // delta_b
+    float inverseDiagonal(std::uint32_t b) const { return invD_[b]; }
+    bool full(std::uint32_t b) const { return full_[b] != 0; }    // enough neighbours for the divergence solve
+    // Multipliers of the two solves (lambda_b of the density solve, lambdaV_b of the divergence solve).
+    std::vector<float>& multipliers(bool density) { return density ? lambda_ : lambdaV_; }
+    // p_b = (lambda_b + lambdaV_b) delta0^2 / phi_b [Pa] for every boundary particle (0 away from fluid).
+    void updatePressure(const ForceContext& ctx);
     std::span<const float> pressure() const { return pressure_; }
+    std::size_t size() const { return lambda_.size(); }
 
 private:
-    float rate(const ForceContext& ctx, std::size_t a) const;  // D rho_b / Dt of active sample a
     void transposeFluidLists(const ForceContext& ctx);
 
     // Active samples in ascending b; active_[a]'s fluid particles (ascending) at
@@ -60,12 +57,12 @@ private:
     std::vector<std::uint32_t> active_, fluid_, slot_;
     std::vector<std::size_t> goff_;
     std::vector<Vec3f> grad_;
-    std::vector<float> restWall_;            // sum_b' V_b' W_bb' (rigid walls: computed once)
+    std::vector<float> restWall_;            // sum_b' phi_b' W_bb' (rigid walls: computed once)
     std::vector<std::uint32_t> wallCount_;   // boundary neighbours (self included)
-    std::vector<float> kappa_, kappaV_, inc_, invD_, rho_, pressure_;
+    std::vector<float> lambda_, lambdaV_, invD_, delta_, pressure_;
     std::vector<std::uint8_t> full_;
-    std::vector<float> mass_;
-    float diagFloor_ = 0, rho0_ = 0;
+    std::vector<float> invMass_;
+    float diagFloor_ = 0, restNumber_ = 0;
 };
 
 }  // namespace mn::sph

@@ -145,4 +145,11 @@ private:
 
 const char* containerShapeName(ContainerShape s);
 
+// The polar lattice of cylinders (walls and cylinder fluid blocks alike): a ring of
+// radius r at height y with round(2 pi r / s) points (at least one), turned by half a
+// step on odd rows; a disc of radius R as a centre point and rings out to R - s/2, about
+// a spacing apart. Appended to out, centred on the y axis.
+void ringPoints(float r, float s, float y, int row, std::vector<Vec3f>& out);
+void discPoints(float R, float s, float y, int row, std::vector<Vec3f>& out);
+
 }  // namespace mn::sph

@@ -11,8 +11,8 @@
 //   "density"       float  [kg/m^3]   SPH density (thesis 3.3, or number density)
 //   "pressure"      float  [Pa]
 //   "phase"         uint8  0 liquid, 1 air (index into PhaseTable)
-//   "sph.kappa"     float  [Pa m^6/kg^2] DFSPH density-solve stiffness p/rho^2 (warm start)
-//   "sph.kappaV"    float  [Pa m^6/kg^2] DFSPH divergence-solve stiffness (warm start)
+//   "sph.kappa"     float  [Pa m^6]   DFSPH density-solve multiplier p/delta^2 (warm start)
+//   "sph.kappaV"    float  [Pa m^6]   DFSPH divergence-solve multiplier (warm start)
 // Other modules may add their own columns to the same table; every column is
 // permuted together when the SPH module reorders particles by grid cell, so
 // row indices change then (use Table entities for identity across steps).
@@ -41,6 +41,8 @@ struct PhaseParams {
     float stiffness = 0.0f;       // k of p = k (rho - rho0) [Pa m^3/kg = m^2/s^2] (3.10, 3.19, 3.20);
                                   // 0 = derived from the speed of sound (WCSPH only)
     float colour = 1.0f;          // colour-field value a (3.14): 1 liquid, 0 air
+    float inertia = 0.0f;         // [kg] inertia of a particle in the DFSPH projection and the
+                                  // forces (m a = f); 0 = particleMass (air: + added mass, TWOPHASE.md)
 };
 
 // Which pairs of phases interact in density, pressure and viscosity

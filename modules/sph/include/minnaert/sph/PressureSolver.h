@@ -10,11 +10,12 @@
 //           and constant-density solve to a configurable average density error
 //
 // Order inside one step (Simulation::step):
-//   grid -> density (+ boundary) -> solver.prepare -> solver.beforeForces
-//   -> forces (acceleration) -> v += dt a -> solver.afterForces -> x += dt v -> clamp
+//   grid -> density (+ boundary) -> solver.prepare -> forces (acceleration)
+//   -> v += dt a -> solver.divergenceSolve -> solver.pressureSolve -> x += dt v -> clamp
 // A weakly compressible solver computes pressure and adds its velocity change in
-// afterForces; DFSPH corrects velocities in beforeForces (divergence) and
-// afterForces (density).
+// pressureSolve; DFSPH makes the predicted velocity divergence-free in
+// divergenceSolve (that projection carries the pressure that holds the liquid up) and
+// removes the density drift in pressureSolve.
 #include <limits>
 #include <memory>
 #include <span>
@@ -34,12 +35,13 @@ struct SolverConfig {
     std::string method = "dfsph";
     float tolerance = 0.001f;            // DFSPH: average density error to reach (fraction of rho0)
     float divergenceTolerance = 0.1f;    // DFSPH: average max(D rho/Dt, 0) / rho0 to reach [1/s]
+    float maxErrorFactor = 2.0f;         // DFSPH density solve: and no particle's error above this times the tolerance
     int minIterations = 2;
     int maxIterations = 100;
     float relaxation = 0.5f;             // DFSPH Jacobi relaxation omega (IISPH uses 0.5)
     bool divergenceSolve = true;
     bool warmStart = true;
-    float warmStartScale = 0.5f;         // DFSPH: share of last step's stiffness kept (density solve)
+    float warmStartScale = 0.0f;         // DFSPH: share of last step's multipliers kept (density solve)
     bool wallPressure = true;            // DFSPH: wall samples carry their own pressure (WallConstraints.h)
     bool gradientCorrection = false;     // DFSPH: kernel-gradient correction of the pressure terms
     bool gradientSmoothing = true;       // with it: L averaged over the neighbourhood (energy-safe)
@@ -64,10 +66,10 @@ public:
     virtual const char* name() const = 0;
     // After densities are computed (solver scratch, factors).
     virtual void prepare(ForceContext& /*ctx*/) {}
-    // Before non-pressure forces (DFSPH divergence solve).
-    virtual void beforeForces(ForceContext& /*ctx*/) {}
-    // After v += dt a: pressure (WCSPH: p and its velocity change; DFSPH: density solve).
-    virtual void afterForces(ForceContext& ctx) = 0;
+    // After v += dt a (DFSPH: divergence solve).
+    virtual void divergenceSolve(ForceContext& /*ctx*/) {}
+    // After divergenceSolve: pressure (WCSPH: p and its velocity change; DFSPH: density solve).
+    virtual void pressureSolve(ForceContext& ctx) = 0;
     // Largest stable step [s] (WCSPH: acoustic CFL).
     virtual float maxTimeStep(const ForceContext& /*ctx*/, float /*maxSpeed*/) const {
         return std::numeric_limits<float>::infinity();

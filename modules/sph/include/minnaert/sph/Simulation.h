@@ -13,7 +13,7 @@
 //
 // One step (step(jobs, dt)) runs the stages in this order; each is public so the
 // engine's systems can run them one by one:
-//   emit -> grid -> density -> divergence -> forces -> pressure -> integrate
+//   emit -> grid -> density -> forces -> divergence -> pressure -> integrate
 #include <functional>
 #include <memory>
 #include <string>
@@ -77,9 +77,9 @@ public:
     void stageEmit(JobSystem& jobs);          // drops due at time(); reorder by cell when due
     void stageGrid(JobSystem& jobs);          // container pose, grid, neighbour lists
     void stageDensity(JobSystem& jobs);       // density (fluid + boundary), solver.prepare
-    void stageDivergence(JobSystem& jobs, float dt);  // solver.beforeForces
     void stageForces(JobSystem& jobs, float dt);      // acceleration = sum of forces
-    void stagePressure(JobSystem& jobs, float dt);    // v += dt a; solver.afterForces
+    void stageDivergence(JobSystem& jobs, float dt);  // v += dt a; solver.divergenceSolve
+    void stagePressure(JobSystem& jobs, float dt);    // solver.pressureSolve
     void stageIntegrate(JobSystem& jobs, float dt);   // x += dt v, projection, checks, diagnostics
 
     // ---- extension points ----

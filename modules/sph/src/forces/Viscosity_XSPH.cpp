@@ -1,0 +1,68 @@
+// XSPH velocity smoothing (Monaghan 1989, "On the problem of penetration in particle
+// methods"; Macklin & Mueller 2013, eq. 17): each step moves a particle's velocity
+// towards the kernel-weighted mean of its neighbours' of the same phase,
+//   v_i += c sum_j V_j (v_j - v_i) W_ij,   V_j = 1 / delta_j (= m_j / rho_j),
+// written as the acceleration (c / dt) sum_j V_j (v_j - v_i) W_ij. It damps the
+// particle-scale velocity noise that no physical viscosity reaches at these spacings
+// (water's damps a particle-scale mode in ~h^2 / nu = 600 s at h = 2.5 cm), and leaves
+// flows on scales of several h nearly untouched. Momentum is conserved pair by pair for
+// equal volumes; pairs of different phases are left to the pressure projection and the
+// viscosity (an air-water pair would trade momentum by volume, not mass).
+// Parameter "coefficient" c in [0, 1] (per step); scene key liquid.xsph.
+#include <algorithm>
+
+#include "minnaert/sph/Force.h"
+#include "PairLanes.h"
+
+namespace mn::sph {
+
+namespace {
+class ViscosityXsph final : public Force {
+public:
+    explicit ViscosityXsph(float c) : c_(c) {}
+    const char* name() const override { return "xsph"; }
+    void apply(ForceContext& ctx) override {
+        if (c_ <= 0 || ctx.dt <= 0) return;
+        const ParticleView P = ctx.particles;
+        float mass[kPhaseCount];
+        for (std::size_t p = 0; p < kPhaseCount; ++p) mass[p] = ctx.phases.phase[p].particleMass;
+        const float scale = c_ / ctx.dt;
+        ctx.kernels.dispatch([&](const auto& K) {
+            ctx.jobs.parallelFor("sph.force.xsph", P.count, 512, [&](IndexRange r, unsigned) {
+                PairScratch S(ctx.neighbours.stride);
+                for (std::size_t i = r.begin; i < r.end; ++i) {
+                    const Vec3f vi = P.velocity[i];
+                    const std::uint8_t pi = P.phase[i];
+                    const auto list = ctx.neighbours.of(i);
+                    const std::size_t m = list.size();
+                    {
+                        // W_ij from the lists' |x_i - x_j|^2 in a loop the compiler vectorises.
+                        const float* __restrict r2 = ctx.neighbours.distances2Of(i).data();
+                        float* __restrict w = S.a;
+                        for (std::size_t t = 0; t < m; ++t) w[t] = K.W(r2[t]);
+                    }
+                    // Summed in 4 lanes in list order (PairLanes.h), the same on every build.
+                    Vec3f acc[4] = {};
+                    for (std::size_t t = 0; t < m; ++t) {
+                        const std::uint32_t j = list[t];
+                        if (P.phase[j] != pi) continue;
+                        const float Vj = mass[pi] / P.density[j];
+                        acc[t & 3] += (P.velocity[j] - vi) * (Vj * S.a[t]);
+                    }
+                    P.acceleration[i] += ((acc[0] + acc[1]) + (acc[2] + acc[3])) * scale;
+                }
+            });
+            return 0;
+        });
+    }
+
+private:
+    float c_;
+};
+}  // namespace
+
+std::unique_ptr<Force> makeViscosityXsph(const ForceParameters& p) {
+    return std::make_unique<ViscosityXsph>(float(std::clamp(p.number("coefficient", 0.0), 0.0, 1.0)));
+}
+
+}  // namespace mn::sph
