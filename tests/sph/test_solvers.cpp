@@ -166,21 +166,22 @@ void checkTank(const Tank& tank, double layerBound, double slopeBound, double ne
 }  // namespace
 
 // Figures (cubic, s = 2 cm, 0.4 m deep; docs/SPH.md, "Hydrostatic tank"), depths from the
-// surface as it stands (measuredSurface).
-TEST_CASE("hydrostatic tank: DFSPH with local gradient correction, layer pressures within 1 % of rho g depth") {
-    // Measured: layers below 3.5 s -0.48..+0.55 %, the second layer +2.8 %, slope -0.75 %,
-    // floor +2.0 %.
+// surface as it stands (measuredSurface), over six realisations (max step 3, 3.5, 4, 4.5 ms,
+// viscosity 0.8, 1.2 Pa s, through MN_SPH_TEST_OVERRIDES); the bounds hold that scatter.
+TEST_CASE("hydrostatic tank: DFSPH with local gradient correction, layers within 2 %, slope within 3 %") {
+    // Measured: layers below 3.5 s -1.05..+1.59 %, the second layer +2.45..+3.02 %, slope
+    // -0.98..-2.02 %.
     Tank tank;
     tank.extra = ", \"divergenceTolerance\": 0.01, \"gradientCorrection\": true, \"gradientSmoothing\": false";
-    checkTank(tank, 0.01, 0.015, 0.05);
+    checkTank(tank, 0.02, 0.03, 0.05);
 }
 
-TEST_CASE("hydrostatic tank: DFSPH with smoothed gradient correction, slope within 3 %, layers within 3 %") {
-    // Measured: slope -2.3 %, layers below 3.5 s -2.1..+1.2 %, the second layer +3.9 %,
-    // floor -4.1 %.
+TEST_CASE("hydrostatic tank: DFSPH with smoothed gradient correction, layers within 2.5 %, slope within 3 %") {
+    // Measured: layers below 3.5 s -1.57..+1.48 %, the second layer +3.55..+4.44 %, slope
+    // -1.68..-2.14 %.
     Tank tank;
     tank.extra = ", \"divergenceTolerance\": 0.01, \"gradientCorrection\": true";
-    checkTank(tank, 0.03, 0.03, 0.06);
+    checkTank(tank, 0.025, 0.03, 0.06);
 }
 
 namespace {
@@ -215,10 +216,11 @@ TEST_CASE("gradient correction at water's viscosity: the tank calms with the smo
     CHECK(local[1] < 0.5 * local[0]);
 }
 
-TEST_CASE("hydrostatic tank: DFSPH without gradient correction, layer pressures within 5 % of rho g depth") {
-    // Measured: layers +0.2..+3.7 %, slope +0.35 %, floor -4.8 %.
+TEST_CASE("hydrostatic tank: DFSPH without gradient correction, layers within 3 %, slope within 1.5 %") {
+    // Measured: layers below 3.5 s -0.11..+2.30 %, the second layer +3.38..+6.14 %, slope
+    // +0.08..+0.85 %.
     Tank tank;
-    checkTank(tank, 0.05, 0.05, 0.05);
+    checkTank(tank, 0.03, 0.015, 0.08);
 }
 
 namespace {

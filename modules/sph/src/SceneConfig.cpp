@@ -31,6 +31,7 @@ SolverConfig readSolver(ConfigReader r) {
     s.divergenceTolerance =
         float(r.number("divergenceTolerance", s.divergenceTolerance, {.min = 1e-6, .max = 1000}));
     s.maxErrorFactor = float(r.number("maxErrorFactor", s.maxErrorFactor, {.min = 1, .max = 1e6}));
+    s.maxErrorRelative = float(r.number("maxErrorRelative", s.maxErrorRelative, {.min = 0, .max = 1e6}));
     s.minIterations = r.integer("minIterations", s.minIterations, {.min = 0, .max = 1000});
     s.maxIterations = r.integer("maxIterations", s.maxIterations, {.min = 1, .max = 10000});
     s.relaxation = float(r.number("relaxation", s.relaxation, {.min = 0.05, .max = 1.0}));

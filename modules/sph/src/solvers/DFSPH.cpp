@@ -24,7 +24,11 @@
 //   Divergence solve (2015 alg. 2): until the average max(D delta/Dt, 0) / delta0 is below
 //     `divergenceTolerance` [1/s]; particles with less than half a full neighbourhood are
 //     left out (free surface).
-// Both also stop only when no particle's error is above maxErrorFactor times the tolerance.
+// Both also stop only when no particle's error is above maxErrorFactor times the tolerance
+// or, where the particle moves fast, maxErrorRelative of its own rate scale |v_i| / h
+// (density solve: |v_i| dt / h): a local collapse left by an average-only criterion kicks
+// the particles apart in the next step (the noise of water at rest), and a splash is not
+// held to the accuracy of still water.
 // Both warm-start from the previous step's multipliers (columns sph.kappa, sph.kappaV).
 // Walls (solver.wallPressure, default): the boundary particles near the fluid are
 // constraints of their own (Band et al. 2018); off, lambda_b = 0 (Akinci's pressure mirrored
@@ -69,6 +73,8 @@ public:
         invD_.resize(n);
         full_.resize(n);
         delta_.resize(n);
+        wallGrad_.resize(n);
+        wallRate_.resize(n);
         kappa_ = ctx.table.column<float>("sph.kappa").data();
         kappaV_ = ctx.table.column<float>("sph.kappaV").data();
         layoutPairs(ctx);
@@ -161,12 +167,17 @@ public:
 #endif
                     const auto blist = ctx.boundaryNeighbours.of(i);
                     Vec3f* __restrict bg = bg_.data() + boff_[i];
+                    float wallRate = 0;
                     for (std::size_t t = 0; t < blist.size(); ++t) {
                         const std::uint32_t b = blist[t];
                         const Vec3f d = xi - B.position[b];
                         bg[t] = K.gradW(d, length(d));
-                        Gb += bg[t] * (B.volume[b] * restNumber_);
+                        const float phi = B.volume[b] * restNumber_;
+                        Gb += bg[t] * phi;
+                        wallRate += phi * dot(B.velocity[b], bg[t]);
                     }
+                    wallGrad_[i] = Gb;
+                    wallRate_[i] = wallRate;
                     invD_[i] = inverseDiagonal(G + Gb, Sum, invMass_[P.phase[i]]);
                     full_[i] = m + blist.size() >= minNeighbours;
                     delta_[i] = P.density[i] / mass_[P.phase[i]];
@@ -213,9 +224,8 @@ private:
     // Each update: the rate pass (J, every row's predicted excess r_i), the increment
     //   dlambda_i = max(omega r_i / (dt^2 D_i), -lambda_i)   (projected: lambda >= 0),
     // and the velocity pass (v -= dt M^-1 J^T dlambda). It stops when the average excess is
-    // within the tolerance and no particle's exceeds maxErrorFactor times it (a local
-    // collapse left over by an average-only criterion kicks the particles apart in the next
-    // step: that is the noise of water at rest), after at least minIterations updates;
+    // within the tolerance and no particle's is above its bound (file header), after at
+    // least minIterations updates;
     // when the error is within the tolerance before the last of them, that update is
     // applied without a rate pass after it (no check could stop earlier).
     int solve(ForceContext& ctx, bool density, float* errOut) {
@@ -225,10 +235,13 @@ private:
         const bool walls = config_.wallPressure;
         float* lam = density ? kappa_ : kappaV_;
         float* lamB = walls ? walls_.multipliers(density).data() : nullptr;
-        const std::size_t nb = walls ? walls_.size() : 0;
         const std::span<const std::uint32_t> activeWalls = walls ? walls_.active() : std::span<const std::uint32_t>{};
+        const std::size_t rows = n + activeWalls.size();  // fluid rows, then the active wall samples
         const float tolerance = density ? config_.tolerance : config_.divergenceTolerance;
         const float maxError = tolerance * config_.maxErrorFactor;
+        // A particle's own rate scale |v_i| / h (density solve: |v_i| dt / h as a fraction).
+        const float h = ctx.kernels.supportRadius;
+        const float relScale = config_.maxErrorRelative * (density ? dt / h : 1.0f / h);
         const int minIt = density ? config_.minIterations : 1;
         const float omega = config_.relaxation;
         // Error of row i from its excess r: density max(r, 0) / delta0, divergence
@@ -236,67 +249,78 @@ private:
         const float errScale = density ? 1.0f / restNumber_ : 1.0f / (dt * restNumber_);
         const double errNorm = n ? 1.0 / double(n) : 0.0;
         inc_.resize(n);
-        q_.resize(n);
-        incB_.assign(nb, 0.0f);
-        qB_.assign(nb, 0.0f);
+        if (walls) incB_.assign(walls_.size(), 0.0f);
 
         // Warm start: the last step's multipliers. The constant-density solve keeps
         // warmStartScale of them, and only where the particle is predicted to compress (as
         // SPlisHSPlasH's DFSPH does: a full warm start kept the pressure of expanded
         // particles and a resting tank never calmed); the divergence solve keeps them all.
-        if (!config_.warmStart) {
+        if (!config_.warmStart || (density && config_.warmStartScale == 0.0f)) {
             std::fill(lam, lam + n, 0.0f);
             for (const std::uint32_t b : activeWalls) lamB[b] = 0;
-        } else if (density) {
-            jacobian(ctx, P.velocity, true, q_.data(), qB_.data());
-            const float scale = config_.warmStartScale;
-            ctx.jobs.parallelFor("sph.dfsph.warm", n, 4096, [&](IndexRange r, unsigned) {
-                for (std::size_t i = r.begin; i < r.end; ++i)
-                    lam[i] = delta_[i] + dt * q_[i] > restNumber_ ? lam[i] * scale : 0.0f;
-            });
-            for (const std::uint32_t b : activeWalls)
-                lamB[b] = walls_.number(b) + dt * qB_[b] > restNumber_ ? lamB[b] * scale : 0.0f;
+        } else {
+            if (density) {
+                const float scale = config_.warmStartScale;
+                ctx.jobs.parallelFor("sph.dfsph.warm", rows, 512, [&](IndexRange r, unsigned) {
+                    for (std::size_t k = r.begin; k < r.end; ++k) {
+                        if (k < n) {
+                            const bool compress = delta_[k] + dt * fluidRate(ctx, k, P.velocity, true) > restNumber_;
+                            lam[k] = compress ? lam[k] * scale : 0.0f;
+                        } else {
+                            const std::size_t a = k - n;
+                            const std::uint32_t b = activeWalls[a];
+                            const bool compress = walls_.number(b) + dt * walls_.rate(ctx, a, P.velocity, true) > restNumber_;
+                            lamB[b] = compress ? lamB[b] * scale : 0.0f;
+                        }
+                    }
+                });
+            }
+            transpose(ctx, lam, lamB, P.velocity, -dt, nullptr);
         }
-        if (config_.warmStart) transpose(ctx, lam, lamB, P.velocity, -dt);
 
+        // Each update: one pass for every row's rate, increment and error, one for the
+        // velocity change (which also adds the increments to the multipliers).
         int it = 0;
         float err = 0;
         for (;;) {
-            jacobian(ctx, P.velocity, true, q_.data(), qB_.data());
             const Sums e = parallelReduce(
-                ctx.jobs, "sph.dfsph.increment", n, 2048, Sums{}, partials_,
+                ctx.jobs, "sph.dfsph.rate", rows, 512, Sums{}, partials_,
                 [&](IndexRange r) {
                     Sums l;
-                    for (std::size_t i = r.begin; i < r.end; ++i) {
+                    for (std::size_t k = r.begin; k < r.end; ++k) {
                         float res, inc;
-                        if (density) {
-                            res = delta_[i] + dt * q_[i] - restNumber_;
-                            inc = omega * res * invD_[i] * invDt2;
+                        if (k < n) {
+                            const float rate = fluidRate(ctx, k, P.velocity, true);
+                            if (density) {
+                                res = delta_[k] + dt * rate - restNumber_;
+                                inc = omega * res * invD_[k] * invDt2;
+                            } else {
+                                res = full_[k] ? dt * rate : 0.0f;
+                                inc = full_[k] ? omega * res * invD_[k] * invDt2 : -lam[k];
+                            }
+                            inc_[k] = std::max(inc, -lam[k]);
+                            const float ei = std::max(res, 0.0f) * errScale;
+                            l.err += double(ei);
+                            // Per-particle bound: maxErrorFactor times the tolerance, or a share of
+                            // the particle's own rate scale |v| / h where it moves fast.
+                            const float allowed = std::max(maxError, relScale * length(P.velocity[k]));
+                            l.a = std::max(l.a, double(ei / allowed));
                         } else {
-                            res = full_[i] ? dt * q_[i] : 0.0f;
-                            inc = full_[i] ? omega * res * invD_[i] * invDt2 : -lam[i];
+                            const std::size_t a = k - n;
+                            const std::uint32_t b = activeWalls[a];
+                            const float rate = walls_.rate(ctx, a, P.velocity, true);
+                            if (density) inc = omega * (walls_.number(b) + dt * rate - restNumber_) * walls_.inverseDiagonal(b) * invDt2;
+                            else inc = walls_.full(b) ? omega * dt * rate * walls_.inverseDiagonal(b) * invDt2 : -lamB[b];
+                            incB_[b] = std::max(inc, -lamB[b]);
                         }
-                        inc_[i] = std::max(inc, -lam[i]);
-                        const float ei = std::max(res, 0.0f) * errScale;
-                        l.err += double(ei);
-                        l.a = std::max(l.a, double(ei));
                     }
                     return l;
                 },
                 [](Sums a, const Sums& b) { return Sums{std::max(a.a, b.a), 0, a.err + b.err}; });
-            for (const std::uint32_t b : activeWalls) {
-                float inc;
-                if (density) inc = omega * (walls_.number(b) + dt * qB_[b] - restNumber_) * walls_.inverseDiagonal(b) * invDt2;
-                else inc = walls_.full(b) ? omega * dt * qB_[b] * walls_.inverseDiagonal(b) * invDt2 : -lamB[b];
-                incB_[b] = std::max(inc, -lamB[b]);
-            }
             err = float(e.err * errNorm);
-            const bool within = err <= tolerance && float(e.a) <= maxError;
+            const bool within = err <= tolerance && float(e.a) <= 1.0f;
             if ((within && it >= minIt) || it >= config_.maxIterations) break;
-            transpose(ctx, inc_.data(), walls ? incB_.data() : nullptr, P.velocity, -dt);
-            ctx.jobs.parallelFor("sph.dfsph.accumulate", n, 4096, [&](IndexRange r, unsigned) {
-                for (std::size_t i = r.begin; i < r.end; ++i) lam[i] += inc_[i];
-            });
+            transpose(ctx, inc_.data(), walls ? incB_.data() : nullptr, P.velocity, -dt, lam);
             for (const std::uint32_t b : activeWalls) lamB[b] += incB_[b];
             ++it;
             if (within && it >= minIt) break;
@@ -307,11 +331,9 @@ private:
 
     // out_i = M_i^-1 [sum_j (s_i + s_j) grad W_ij + sum_b (phi_b s_i + sB_b) grad W_ib], or,
     // with scale != 0, out_i += scale * (that) (the velocity change of multipliers s).
-    // sB null: no wall multipliers.
-    void transpose(ForceContext& ctx, const float* s, const float* sB, Vec3f* out, float scale) {
+    // sB null: no wall multipliers. With `accumulate`, also accumulate[i] += s_i.
+    void transpose(ForceContext& ctx, const float* s, const float* sB, Vec3f* out, float scale, float* accumulate) {
         const ParticleView P = ctx.particles;
-        const BoundaryParticles& B = ctx.container.boundary();
-        const float rn = restNumber_;
         withUniform([&](auto uniformTag) {
             constexpr bool kUniform = decltype(uniformTag)::value;
             ctx.jobs.parallelFor("sph.dfsph.velocity", P.count, 512, [&](IndexRange r, unsigned) {
@@ -344,74 +366,65 @@ private:
                         a = (acc[0] + acc[1]) + (acc[2] + acc[3]);
                     }
 #endif
-                    const auto blist = ctx.boundaryNeighbours.of(i);
-                    const Vec3f* __restrict bg = bg_.data() + boff_[i];
-                    const Vec3f* __restrict bgu = bgu_.data() + boff_[i];
-                    const bool corrected = config_.gradientCorrection;
-                    for (std::size_t t = 0; t < blist.size(); ++t) {
-                        const std::uint32_t b = blist[t];
-                        a += bg[t] * (B.volume[b] * rn * si);
-                        if (sB) a += (corrected ? bgu[t] : bg[t]) * sB[b];
+                    // The fluid's own wall term sum_b phi_b s_i grad W_ib = s_i G_wall,i; the wall
+                    // samples' multipliers pair by pair (uncorrected gradients, see correctGradients).
+                    a += wallGrad_[i] * si;
+                    if (sB) {
+                        const auto blist = ctx.boundaryNeighbours.of(i);
+                        const Vec3f* __restrict bw = (config_.gradientCorrection ? bgu_ : bg_).data() + boff_[i];
+                        for (std::size_t t = 0; t < blist.size(); ++t) a += bw[t] * sB[blist[t]];
                     }
                     const float im = kUniform ? invMass_[only_] : invMass_[P.phase[i]];
                     if (scale != 0.0f) out[i] += a * (im * scale);
                     else out[i] = a * im;
+                    if (accumulate) accumulate[i] += si;
                 }
             });
             return 0;
         });
     }
 
-    // Rates of every row for velocities v: out_i = sum_j (v_i - v_j) . grad W_ij +
-    // sum_b phi_b (v_i - v_b) . grad W_ib, outB_b = sum_f (v_b - v_f) . grad W_bf, with
-    // the walls' own velocities v_b when `moving`, else 0 (the response to a change).
-    void jacobian(ForceContext& ctx, const Vec3f* v, bool moving, float* out, float* outB) {
-        const ParticleView P = ctx.particles;
-        const BoundaryParticles& B = ctx.container.boundary();
-        const float rn = restNumber_;
-        ctx.jobs.parallelFor("sph.dfsph.rate", P.count, 512, [&](IndexRange r, unsigned) {
-            for (std::size_t i = r.begin; i < r.end; ++i) {
-                const Vec3f vi = v[i];
-                const float* __restrict gx = gx_.data() + off_[i];
-                const float* __restrict gy = gy_.data() + off_[i];
-                const float* __restrict gz = gz_.data() + off_[i];
-                const std::span<const std::uint32_t> list = pairsOf(i);
-                float rate;
-#if MN_SPH_SSE2
-                {
-                    const __m128 vix = _mm_set1_ps(vi.x), viy = _mm_set1_ps(vi.y), viz = _mm_set1_ps(vi.z);
-                    __m128 acc = _mm_setzero_ps();
-                    forEachGroup(list, [&](std::size_t t, const std::uint32_t* j, std::size_t lanes) {
-                        __m128 X, Y, Z;
-                        gather3(v, j, X, Y, Z);
-                        const __m128 dx = _mm_sub_ps(vix, X), dy = _mm_sub_ps(viy, Y), dz = _mm_sub_ps(viz, Z);
-                        // dot(v_i - v_j, grad W_ij) as (x x + y y) + z z.
-                        const __m128 d = _mm_add_ps(
-                            _mm_add_ps(_mm_mul_ps(dx, _mm_loadu_ps(gx + t)), _mm_mul_ps(dy, _mm_loadu_ps(gy + t))),
-                            _mm_mul_ps(dz, _mm_loadu_ps(gz + t)));
-                        acc = _mm_add_ps(acc, _mm_and_ps(d, laneMask(lanes)));
-                    });
-                    rate = sumLanes(acc);
-                }
-#else
-                {
-                    float acc[4] = {};
-                    for (std::size_t t = 0; t < list.size(); ++t)
-                        acc[t & 3] += dot(vi - v[list[t]], Vec3f{gx[t], gy[t], gz[t]});
-                    rate = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-                }
+    // Rate of fluid row i for velocities v: sum_j (v_i - v_j) . grad W_ij +
+    // sum_b phi_b (v_i - v_b) . grad W_ib, with the walls' own velocities v_b when
+    // `moving`, else 0 (the response to a velocity change).
+#if defined(__GNUC__)
+    [[gnu::always_inline]]
 #endif
-                const auto blist = ctx.boundaryNeighbours.of(i);
-                const Vec3f* __restrict bg = bg_.data() + boff_[i];
-                for (std::size_t t = 0; t < blist.size(); ++t) {
-                    const std::uint32_t b = blist[t];
-                    const Vec3f vb = moving ? B.velocity[b] : Vec3f{};
-                    rate += B.volume[b] * rn * dot(vi - vb, bg[t]);
-                }
-                out[i] = rate;
-            }
-        });
-        if (config_.wallPressure) walls_.rates(ctx, v, moving, outB);
+    inline float fluidRate(const ForceContext& ctx, std::size_t i, const Vec3f* v, bool moving) const {
+        (void)ctx;
+        const Vec3f vi = v[i];
+        const float* __restrict gx = gx_.data() + off_[i];
+        const float* __restrict gy = gy_.data() + off_[i];
+        const float* __restrict gz = gz_.data() + off_[i];
+        const std::span<const std::uint32_t> list = pairsOf(i);
+        float rate;
+#if MN_SPH_SSE2
+        {
+            const __m128 vix = _mm_set1_ps(vi.x), viy = _mm_set1_ps(vi.y), viz = _mm_set1_ps(vi.z);
+            __m128 acc = _mm_setzero_ps();
+            forEachGroup(list, [&](std::size_t t, const std::uint32_t* j, std::size_t lanes) {
+                __m128 X, Y, Z;
+                gather3(v, j, X, Y, Z);
+                const __m128 dx = _mm_sub_ps(vix, X), dy = _mm_sub_ps(viy, Y), dz = _mm_sub_ps(viz, Z);
+                // dot(v_i - v_j, grad W_ij) as (x x + y y) + z z.
+                const __m128 d = _mm_add_ps(
+                    _mm_add_ps(_mm_mul_ps(dx, _mm_loadu_ps(gx + t)), _mm_mul_ps(dy, _mm_loadu_ps(gy + t))),
+                    _mm_mul_ps(dz, _mm_loadu_ps(gz + t)));
+                acc = _mm_add_ps(acc, _mm_and_ps(d, laneMask(lanes)));
+            });
+            rate = sumLanes(acc);
+        }
+#else
+        {
+            float acc[4] = {};
+            for (std::size_t t = 0; t < list.size(); ++t) acc[t & 3] += dot(vi - v[list[t]], Vec3f{gx[t], gy[t], gz[t]});
+            rate = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+        }
+#endif
+        // sum_b phi_b (v_i - v_b) . grad W_ib = v_i . G_wall,i - sum_b phi_b v_b . grad W_ib.
+        rate += dot(vi, wallGrad_[i]);
+        if (moving) rate -= wallRate_[i];
+        return rate;
     }
 
     // Kernel-gradient correction (solver.gradientCorrection; Bonet & Lok 1999, eq. 27):
@@ -514,11 +527,16 @@ private:
                 const auto blist = ctx.boundaryNeighbours.of(i);
                 Vec3f* bg = bg_.data() + boff_[i];
                 Vec3f* bgu = bgu_.data() + boff_[i];
+                float wallRate = 0;
                 for (std::size_t t = 0; t < blist.size(); ++t) {
                     bgu[t] = bg[t];
                     bg[t] = apply(Li, bg[t]);
-                    Gb += bg[t] * (B.volume[blist[t]] * rn);
+                    const float phi = B.volume[blist[t]] * rn;
+                    Gb += bg[t] * phi;
+                    wallRate += phi * dot(B.velocity[blist[t]], bg[t]);
                 }
+                wallGrad_[i] = Gb;
+                wallRate_[i] = wallRate;
                 invD_[i] = inverseDiagonal(G + Gb, Sum, invMass_[P.phase[i]]);
             }
         });
@@ -577,9 +595,13 @@ private:
     std::uint8_t only_ = kLiquid;
     std::vector<float> invD_, delta_;
     std::vector<std::uint8_t> full_;
+    // Per particle: G_wall,i = sum_b phi_b grad W_ib and sum_b phi_b v_b . grad W_ib (the
+    // walls' velocities are fixed within a step), so the passes need no boundary loop for it.
+    std::vector<Vec3f> wallGrad_;
+    std::vector<float> wallRate_;
     std::vector<Sums> partials_;
-    // Increments and rates (fluid rows; B: wall samples, indexed by b).
-    std::vector<float> inc_, q_, incB_, qB_;
+    // Increments (fluid rows; B: wall samples, indexed by b).
+    std::vector<float> inc_, incB_;
     // grad W_ij of this step's pairs (x, y, z apart) and grad W_ib of its boundary pairs,
     // set in prepare(): positions only move in integration, so every pass reuses them.
     std::vector<std::size_t> off_, boff_;

@@ -104,19 +104,6 @@ void WallConstraints::transposeFluidLists(const ForceContext& ctx) {
         for (const std::uint32_t b : L.of(f)) fluid_[slot_[b]++] = std::uint32_t(f);
 }
 
-void WallConstraints::rates(const ForceContext& ctx, const Vec3f* v, bool moving, float* out) const {
-    const BoundaryParticles& B = ctx.container.boundary();
-    ctx.jobs.parallelFor("sph.walls.rate", active_.size(), 256, [&](IndexRange r, unsigned) {
-        for (std::size_t a = r.begin; a < r.end; ++a) {
-            const std::uint32_t b = active_[a];
-            const Vec3f vb = moving ? B.velocity[b] : Vec3f{};
-            float rate = 0;
-            for (std::size_t t = goff_[a]; t < goff_[a + 1]; ++t) rate += dot(vb - v[fluid_[t]], grad_[t]);
-            out[b] = rate;
-        }
-    });
-}
-
 void WallConstraints::updatePressure(const ForceContext& ctx) {
     const BoundaryParticles& B = ctx.container.boundary();
     for (const std::uint32_t b : active_) {

@@ -33,9 +33,14 @@ public:
     // set to 0. `invMass` per phase (1 / inertia); `restNumber` the rest number density 1 / V0.
     void prepare(ForceContext& ctx, const float* invMass, float restNumber, std::uint32_t minNeighbours);
 
-    // D delta_b / Dt for the fluid velocities v (with the walls' own velocity when
-    // `moving`, else the walls at rest: the response to a velocity change) into out[b].
-    void rates(const ForceContext& ctx, const Vec3f* v, bool moving, float* out) const;
+    // D delta_b / Dt of active sample active()[a] for the fluid velocities v (with the
+    // wall's own velocity when `moving`, else the wall at rest: the response to a change).
+    float rate(const ForceContext& ctx, std::size_t a, const Vec3f* v, bool moving) const {
+        const Vec3f vb = moving ? ctx.container.boundary().velocity[active_[a]] : Vec3f{};
+        float r = 0;
+        for (std::size_t t = goff_[a]; t < goff_[a + 1]; ++t) r += dot(vb - v[fluid_[t]], grad_[t]);
+        return r;
+    }
 
     // Active samples (ascending b) and per-sample data indexed by b.
     std::span<const std::uint32_t> active() const { return active_; }
