@@ -66,6 +66,11 @@ struct TwoPhaseScene {
             }
         return n ? float(std::sqrt(s / double(n))) : 0.0f;
     }
+    // Rows of the hand-over table so far (AirLifecycle.h).
+    std::size_t handovers() const {
+        World& w = sim->world();
+        return w.hasTable(twophase::kHandoverTable) ? w.table(twophase::kHandoverTable).size() : 0;
+    }
     // Highest liquid particle (free surface ~ this + spacing / 2).
     float liquidTop() const {
         const ParticleView P = sim->view();
@@ -81,7 +86,7 @@ struct PoolOptions {
     float width = 0.12f;      // box x and z [m]
     float depth = 0.12f;      // water depth [m]
     float height = 0.2f;      // box height [m]
-    const char* solver = "wcsph";
+    const char* solver = "dfsph";
     const char* gravity = "[0, -9.81, 0]";
     float speedOfSound = 0;   // 0: solver default
     std::string air = "{}";   // the "air" object
@@ -89,9 +94,9 @@ struct PoolOptions {
     float xsph = 0.05f;       // liquid.xsph
 };
 
-// A box of water at rest (lattice one spacing inside the walls).
+// A box of water at rest, filling the box up to `depth` (its lattice continues the walls').
 inline std::string poolJson(const PoolOptions& o) {
-    const float m = 0.5f * o.spacing;
+    const float m = 0.0f;
     char buf[4096];
     std::snprintf(buf, sizeof buf, R"({
       "spacing": %g, "kernel": "cubic", "gravity": %s,
@@ -103,7 +108,7 @@ inline std::string poolJson(const PoolOptions& o) {
       "air": %s
     })",
                   o.spacing, o.gravity, o.solver, o.speedOfSound, o.timeStep.c_str(), o.width, o.height, o.width,
-                  -0.5f * o.width + m, m, -0.5f * o.width + m, 0.5f * o.width - m, o.depth + m, 0.5f * o.width - m,
+                  -0.5f * o.width + m, m, -0.5f * o.width + m, 0.5f * o.width - m, o.depth, 0.5f * o.width - m,
                   double(o.xsph), o.air.c_str());
     return buf;
 }

@@ -1,8 +1,10 @@
 // Stability sweep: density ratio (liquid / air, 1 to 1000) x time-step factor.
 // Each cell simulates a small pool with a pocket of air; it is stable when it
 // stays finite, loses nothing, its air moves less than h per step and no speed
-// runs away. The default settings (drag coupling, factor 1) must be stable over
-// the whole ratio range; the thesis's explicit model is reported for contrast.
+// runs away. The default settings (DFSPH, air in the projection, factor 1) must be stable
+// over the whole ratio range; the weakly compressible solver's drag and thesis couplings
+// are reported for contrast (docs/BENCHMARKS.md has the full map with the resting-pool
+// checks).
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -25,6 +27,7 @@ struct Cell {
 
 Cell runCell(float ratio, float factor, const char* model, JobSystem& jobs) {
     test::PoolOptions o;
+    o.solver = std::string(model) == "projection" ? "dfsph" : "wcsph";
     o.spacing = 0.02f;
     o.width = 0.16f;
     o.depth = 0.14f;
@@ -74,24 +77,23 @@ Cell runCell(float ratio, float factor, const char* model, JobSystem& jobs) {
 
 TEST_CASE("stability sweep over density ratio x time-step factor: defaults stable for ratios 1 to 1000") {
     TbbJobSystem jobs(2);
-    const float ratios[] = {1, 10, 100, 829};  // 829 = water / air at 20 C
+    const float ratios[] = {1, 10, 100, 829, 1000};  // 829 = water / air at 20 C
     const float factors[] = {0.5f, 1.0f, 2.0f};
     std::ostringstream table;
-    table << "\nratio  factor  model   result     max air disp/h  max speed\n";
+    table << "\nratio  factor  model       result     max air disp/h  max speed\n";
+    auto row = [&](float ratio, float factor, const char* model, const Cell& c) {
+        char line[256];
+        std::snprintf(line, sizeof line, "%5.0f  %5.1f   %-10s  %-9s  %8.3f        %6.2f  %s\n", ratio, factor, model,
+                      c.stable ? "stable" : "UNSTABLE", c.maxDisp, c.maxSpeed, c.why.c_str());
+        table << line;
+    };
     for (const float ratio : ratios) {
         for (const float factor : factors) {
-            const Cell c = runCell(ratio, factor, "drag", jobs);
-            char line[256];
-            std::snprintf(line, sizeof line, "%5.0f  %5.1f   drag    %-9s  %8.3f        %6.2f  %s\n", ratio, factor,
-                          c.stable ? "stable" : "UNSTABLE", c.maxDisp, c.maxSpeed, c.why.c_str());
-            table << line;
-            if (factor == 1.0f) CHECK_MESSAGE(c.stable, "drag coupling, ratio " << ratio << ": " << c.why);
+            const Cell c = runCell(ratio, factor, "projection", jobs);
+            row(ratio, factor, "projection", c);
+            if (factor == 1.0f) CHECK_MESSAGE(c.stable, "dfsph, ratio " << ratio << ": " << c.why);
         }
-        const Cell t = runCell(ratio, 1.0f, "thesis", jobs);
-        char line[256];
-        std::snprintf(line, sizeof line, "%5.0f  %5.1f   thesis  %-9s  %8.3f        %6.2f  %s\n", ratio, 1.0f,
-                      t.stable ? "stable" : "UNSTABLE", t.maxDisp, t.maxSpeed, t.why.c_str());
-        table << line;
+        row(ratio, 1.0f, "drag", runCell(ratio, 1.0f, "drag", jobs));
     }
     MESSAGE(table.str());
 }

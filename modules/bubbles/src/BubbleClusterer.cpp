@@ -251,7 +251,15 @@ void BubbleClusterer::measure(JobSystem& jobs, const ClusterInput& in) {
             const double inv = 1.0 / double(idx.size());
             bub.centre = Vec3f(float(c[0] * inv), float(c[1] * inv), float(c[2] * inv));
             bub.velocity = Vec3f(float(v[0] * inv), float(v[1] * inv), float(v[2] * inv));
-            bub.volume = float(idx.size()) * volumeEach;
+            // Air volume: what the particles carry (the void they were made from, measured;
+            // continuous), or the particle count times the air particle's volume.
+            if (in.volumes.size() == in.positions.size()) {
+                double vol = 0;
+                for (std::uint32_t i : idx) vol += in.volumes[i] > 0 ? double(in.volumes[i]) : double(volumeEach);
+                bub.volume = float(vol);
+            } else {
+                bub.volume = float(idx.size()) * volumeEach;
+            }
             // Volume-equivalent sphere: R = (3 V / (4 pi))^(1/3).
             bub.radiusVolume = float(std::cbrt(3.0 * double(bub.volume) / (4.0 * std::numbers::pi)));
             // Thesis 4.2.2: diameter = largest distance between two air particles.

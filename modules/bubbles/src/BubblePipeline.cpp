@@ -1,5 +1,8 @@
 #include "minnaert/bubbles/BubblePipeline.h"
 
+#include <cmath>
+#include <numbers>
+
 #include "minnaert/bubbles/EventAcoustics.h"
 
 namespace mn::bubbles {
@@ -34,6 +37,13 @@ void BubblePipeline::track(double time, std::span<const Entity> ids) {
 void BubblePipeline::subgrid(JobSystem& jobs, double time, double dt, std::span<const Vec3f> positions,
                              std::span<const Entity> ids) {
     subgrid_.update(jobs, time, dt, clusterer_, positions, ids, events_);
+}
+
+void BubblePipeline::adopt(std::span<const Handover> handovers) {
+    for (const Handover& h : handovers) {
+        const float r = float(std::cbrt(3.0 * double(h.volume) / (4.0 * std::numbers::pi)));
+        subgrid_.adopt(h.time, h.position, r, h.born, events_, clusterer_.depthBelowSurface(h.position));
+    }
 }
 
 void BubblePipeline::emit() {

@@ -11,11 +11,27 @@ struct Columns {
     Column<Vec3f> position, velocity;
     Column<std::uint8_t> phase;
     Column<float> pressure;
+    Column<float> volume;  // "air.volume": the air an air particle carries (two-phase; 0 where none)
 };
 Columns columnsOf(Table& t) {
     // Registers or finds them (the sph module registers the same names and types).
     return {t.addColumn<Vec3f>("position"), t.addColumn<Vec3f>("velocity"), t.addColumn<std::uint8_t>("phase"),
-            t.addColumn<float>("pressure")};
+            t.addColumn<float>("pressure"), t.addColumn<float>("air.volume")};
+}
+// The hand-over table of the two-phase code ("air.handovers": position, volume, time,
+// born), drained each frame.
+void drainHandovers(World& world, BubblePipeline& p) {
+    if (!world.hasTable("air.handovers")) return;
+    Table& t = world.table("air.handovers");
+    if (t.size() == 0) return;
+    const Column<Vec3f> x = t.addColumn<Vec3f>("position");
+    const Column<float> v = t.addColumn<float>("volume");
+    const Column<double> time = t.addColumn<double>("time");
+    const Column<std::uint8_t> born = t.addColumn<std::uint8_t>("born");
+    std::vector<BubblePipeline::Handover> h(t.size());
+    for (std::size_t k = 0; k < h.size(); ++k) h[k] = {x[k], v[k], time[k], born[k] != 0};
+    p.adopt(h);
+    t.clear();
 }
 }  // namespace
 
@@ -25,7 +41,7 @@ void BubblesModule::registerWith(Registry& registry) {
     Table& table = world.addTable(kTable);
     columnsOf(table);
     for (const char* r : {"particles", "particles.position", "particles.velocity", "particles.pressure", "bubbles.set",
-                          "bubbles.events", "bubbles.subgrid", "bubbles.ring"})
+                          "bubbles.events", "bubbles.subgrid", "bubbles.ring", "air.handovers"})
         registry.declareResource(r);
     if (!config_.enabled) return;
     BubblePipeline* p = pipeline_;
@@ -39,10 +55,10 @@ void BubblesModule::registerWith(Registry& registry) {
                                           std::vector<Entity>& ids = p->idScratch();
                                           ids.resize(t->size());
                                           for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = t->entityAt(i);
-                                          p->cluster(c.jobs,
-                                                     {col.position.span(), col.phase.span(), col.velocity.span(),
-                                                      col.pressure.span()},
-                                                     ids);
+                                          ClusterInput in{col.position.span(), col.phase.span(), col.velocity.span(),
+                                                          col.pressure.span()};
+                                          in.volumes = col.volume.span();
+                                          p->cluster(c.jobs, in, ids);
                                       }});
     // depends on: bubbles.cluster (bubbles.set).
     registry.addSystem(Phase::Frame, {"bubbles.track", {}, {"bubbles.set", "bubbles.events"},
@@ -50,8 +66,9 @@ void BubblesModule::registerWith(Registry& registry) {
     // depends on: bubbles.track (bubbles.set, bubbles.events).
     registry.addSystem(Phase::Frame,
                        {"bubbles.subgrid", {"bubbles.set", "particles.position", "particles.velocity"},
-                        {"bubbles.subgrid", "bubbles.events"}, [p, t](SystemContext& c) {
+                        {"bubbles.subgrid", "bubbles.events", "air.handovers"}, [p, t](SystemContext& c) {
                             const Columns col = columnsOf(*t);
+                            drainHandovers(c.world, *p);
                             p->subgrid(c.jobs, c.time, c.dt, col.position.span(), p->idScratch());
                         }});
     // depends on: bubbles.subgrid (bubbles.events).

@@ -77,6 +77,16 @@ void SubgridBubbles::spawnOne(double time, Vec3f p, float radius, float depth, s
     events.push_back(e);
 }
 
+void SubgridBubbles::adopt(double time, Vec3f point, float radius, bool born, std::vector<BubbleEvent>& events,
+                           float depth) {
+    if (born) {
+        spawnOne(time, point, radius, depth, events);
+        return;
+    }
+    std::vector<BubbleEvent> none;
+    spawnOne(time, point, radius, depth, none);
+}
+
 void SubgridBubbles::spawnForImpact(double time, Vec3f point, double speed, double dropDiameter,
                                     std::vector<BubbleEvent>& events, float depth) {
     const acoustics::Medium& m = config_.medium;

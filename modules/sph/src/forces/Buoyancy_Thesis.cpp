@@ -10,11 +10,12 @@ void Buoyancy_Thesis::apply(ForceContext& ctx) {
     const ParticleView& p = ctx.particles;
     const float rho0 = ctx.phases[kAir].restDensity;
     const Vec3f g = ctx.gravity;
+    const float scale = inertiaScale(ctx.phases[kAir]);
     ctx.jobs.parallelFor("twophase.buoyancy", p.count, 2048, [&](IndexRange r, unsigned) {
         for (std::size_t i = r.begin; i < r.end; ++i) {
             if (p.phase[i] != kAir) continue;
             const float rho = std::max(p.density[i], rho0);
-            p.acceleration[i] += buoyancyForceDensity(b_, rho, rho0, g) / rho;  // 3.21, 3.11
+            p.acceleration[i] += buoyancyForceDensity(b_, rho, rho0, g) * (scale / rho);  // 3.21, 3.11
         }
     });
 }

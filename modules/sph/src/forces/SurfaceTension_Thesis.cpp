@@ -18,12 +18,14 @@ void SurfaceTension_Thesis::apply(ForceContext& ctx) {
     const Vec3f* normal = cols.normal.data();
     const float* lap = cols.laplacian.data();
     const float rho0[kPhaseCount] = {ctx.phases[kLiquid].restDensity, ctx.phases[kAir].restDensity};
+    const float scale[kPhaseCount] = {inertiaScale(ctx.phases[kLiquid]), inertiaScale(ctx.phases[kAir])};
     ctx.jobs.parallelFor("twophase.surfaceTension", p.count, 1024, [&](IndexRange r, unsigned) {
         for (std::size_t i = r.begin; i < r.end; ++i) {
             const Vec3f f = surfaceForceDensity(sigma_, threshold_, h, normal[i], lap[i]);
-            // 3.11: a = f / rho_i (density guarded against an empty neighbourhood).
+            // 3.11: a = f / rho_i (density guarded against an empty neighbourhood), times
+            // m / inertia (air: added mass).
             const float rho = std::max(p.density[i], 0.5f * rho0[p.phase[i]]);
-            p.acceleration[i] += f / rho;
+            p.acceleration[i] += f * (scale[p.phase[i]] / rho);
         }
     });
 }

@@ -24,10 +24,11 @@ public:
     const char* name() const override { return "viscosity"; }
     void apply(ForceContext& ctx) override {
         const ParticleView P = ctx.particles;
-        float mass[kPhaseCount], mu[kPhaseCount];
+        float mass[kPhaseCount], mu[kPhaseCount], scale[kPhaseCount];
         for (std::size_t p = 0; p < kPhaseCount; ++p) {
             mass[p] = ctx.phases.phase[p].particleMass;
             mu[p] = ctx.phases.phase[p].viscosity;
+            scale[p] = inertiaScale(ctx.phases.phase[p]);  // m / inertia (air: added mass)
         }
         const auto& K = ctx.kernels.mueller;
         const BoundaryParticles& B = ctx.container.boundary();
@@ -91,7 +92,7 @@ public:
                         sum += (B.velocity[b] - vi) * (muB * B.volume[b] * K.viscosityLaplacian(rr));
                     }
                 }
-                P.acceleration[i] += sum / P.density[i];
+                P.acceleration[i] += sum * (scale[P.phase[i]] / P.density[i]);
             }
         };
         ctx.jobs.parallelFor("sph.force.viscosity", P.count, 512, [&](IndexRange r, unsigned) {

@@ -18,7 +18,7 @@ bool AirBlock::contains(Vec3f p) const {
 }
 
 const char* couplingModelName(CouplingModel m) {
-    return m == CouplingModel::Drag ? "drag" : "thesis";
+    return m == CouplingModel::Projection ? "projection" : (m == CouplingModel::Drag ? "drag" : "thesis");
 }
 
 namespace {
@@ -61,27 +61,28 @@ AirConfig readAirConfig(ConfigReader& scene) {
     for (ConfigReader& b : air.objects("blocks")) c.blocks.push_back(readBlock(b));
 
     ConfigReader e = air.object("entrainment");
-    c.entrainment.enabled = e.boolean("enabled", e.node() != nullptr);
-    c.entrainment.minImpactSpeed =
-        float(e.number("minImpactSpeed", c.entrainment.minImpactSpeed, {.min = 0, .max = 100}));
-    c.entrainment.surfaceColour =
-        float(e.number("surfaceColour", c.entrainment.surfaceColour, {.min = 0, .max = 1}));
-    c.entrainment.volumeFraction =
-        float(e.number("volumeFraction", c.entrainment.volumeFraction, {.min = 0, .max = 1}));
-    c.entrainment.maxPerStep = e.integer("maxPerStep", c.entrainment.maxPerStep, {.min = 0, .max = 100000});
-    c.entrainment.cooldown = float(e.number("cooldown", c.entrainment.cooldown, {.min = 0, .max = 100}));
+    c.entrainment.enabled = e.boolean("enabled", c.entrainment.enabled);
+    c.entrainment.every = e.integer("every", c.entrainment.every, {.min = 1, .max = 1000});
+    c.entrainment.minVolume = float(e.number("minVolume", c.entrainment.minVolume, {.min = 0.01, .max = 1e6}));
     c.entrainment.maxAirParticles =
         e.integer("maxAirParticles", c.entrainment.maxAirParticles, {.min = 0, .max = 10000000});
     e.finish();
 
     ConfigReader s = air.object("escape");
     c.escape.enabled = s.boolean("enabled", c.escape.enabled);
-    c.escape.colour = float(s.number("colour", c.escape.colour, {.min = 0, .max = 1}));
     s.finish();
 
+    ConfigReader o = air.object("handover");
+    c.handover.enabled = o.boolean("enabled", c.handover.enabled);
+    c.handover.minVolume = float(o.number("minVolume", c.handover.minVolume, {.min = 0, .max = 1e6}));
+    c.handover.after = o.integer("after", c.handover.after, {.min = 1, .max = 1000});
+    o.finish();
+
     ConfigReader k = air.object("coupling");
-    c.coupling.model = k.choice("model", "drag", {"drag", "thesis"}) == "drag" ? CouplingModel::Drag
-                                                                             : CouplingModel::Thesis;
+    c.coupling.modelGiven = k.has("model");
+    const std::string model = k.choice("model", "projection", {"projection", "drag", "thesis"});
+    c.coupling.model = model == "projection" ? CouplingModel::Projection
+                                             : (model == "drag" ? CouplingModel::Drag : CouplingModel::Thesis);
     c.coupling.dragCoefficient =
         float(k.number("dragCoefficient", c.coupling.dragCoefficient, {.min = 0, .max = 1000}));
     c.coupling.addedMass = float(k.number("addedMass", c.coupling.addedMass, {.min = 0, .max = 10}));

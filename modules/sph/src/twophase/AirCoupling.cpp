@@ -17,7 +17,8 @@ TwoPhaseColumns registerTwoPhaseColumns(Table& table) {
     c.startPosition = table.addColumn<Vec3f>("twophase.startPosition");
     c.startVelocity = table.addColumn<Vec3f>("twophase.startVelocity");
     c.trapped = table.addColumn<std::uint8_t>("twophase.trapped");
-    c.nextEntrain = table.addColumn<float>("twophase.nextEntrain");
+    c.volume = table.addColumn<float>("air.volume");
+    c.covered = table.addColumn<std::uint8_t>("twophase.covered");
     c.colour = registerColourColumns(table);
     return c;
 }

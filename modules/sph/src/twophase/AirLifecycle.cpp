@@ -9,11 +9,6 @@
 
 namespace mn::sph::twophase {
 
-// Liquid neighbours that must hit an impactor at >= minImpactSpeed at once.
-inline constexpr int kMinImpactHits = 3;
-// How far above an impactor [h] the sky must be open (but for what hits it).
-inline constexpr int kImpactSkyHeight = 3;
-
 namespace {
 FluidBlock toFluidBlock(const AirBlock& a) {
     FluidBlock b;
@@ -29,21 +24,16 @@ FluidBlock toFluidBlock(const AirBlock& a) {
 }
 }  // namespace
 
-bool impactEntrainsAir(float speed, float diameter, float gravity, float density, float sigma) {
-    // Oguz & Prosperetti 1990 (JFM 219), Prosperetti & Oguz 1993: Fr = V^2 / (g d),
-    // We = rho V^2 d / sigma with d the impactor's DIAMETER; air is entrained from
-    // the lower edge of the band on, We >= 41.3 Fr^0.179.
-    if (!(gravity > 0 && diameter > 0 && sigma > 0 && speed > 0)) return false;
-    const float v2 = speed * speed;
-    const float fr = v2 / (gravity * diameter);
-    const float we = density * v2 * diameter / sigma;
-    return we >= 41.3f * std::pow(fr, 0.179f);
+HandoverColumns registerHandoverColumns(Table& table) {
+    return {table.addColumn<Vec3f>("position"), table.addColumn<Vec3f>("velocity"), table.addColumn<float>("volume"),
+            table.addColumn<double>("time"), table.addColumn<std::uint8_t>("born")};
 }
 
 std::size_t AirLifecycle::seed(JobSystem& jobs, Simulation& sim, const TwoPhaseColumns& cols) {
     if (config_.blocks.empty()) return 0;
     std::size_t made = 0;
     const float s = sim.config().spacing;
+    const float V0 = sim.phases()[kLiquid].particleMass / sim.phases()[kLiquid].restDensity;
     for (const AirBlock& block : config_.blocks) {
         ParticleView P = sim.view();
         for (std::size_t i = 0; i < P.count; ++i) {
@@ -51,6 +41,7 @@ std::size_t AirLifecycle::seed(JobSystem& jobs, Simulation& sim, const TwoPhaseC
                 P.phase[i] = kAir;
                 P.density[i] = sim.phases()[kAir].restDensity;
                 cols.trapped[i] = 1;
+                cols.volume[i] = V0;
                 ++made;
             }
         }
@@ -66,7 +57,10 @@ std::size_t AirLifecycle::seed(JobSystem& jobs, Simulation& sim, const TwoPhaseC
         }
         if (!empty.empty()) {
             const std::size_t first = sim.addParticles(empty, Vec3f{}, kAir);
-            for (std::size_t k = first; k < first + empty.size(); ++k) cols.trapped[k] = 0;
+            for (std::size_t k = first; k < first + empty.size(); ++k) {
+                cols.trapped[k] = 0;
+                cols.volume[k] = V0;
+            }
             made += empty.size();
         }
     }
@@ -75,201 +69,130 @@ std::size_t AirLifecycle::seed(JobSystem& jobs, Simulation& sim, const TwoPhaseC
 
 void AirLifecycle::update(JobSystem& jobs, Simulation& sim, const TwoPhaseColumns& cols, float /*dt*/,
                           TwoPhaseDiagnostics& diag) {
+    diag.createdThisStep = diag.escapedThisStep = diag.handedOverThisStep = 0;
+    const EntrainmentConfig& E = config_.entrainment;
+    if (!E.enabled && !config_.escape.enabled && !config_.handover.enabled) return;
+    if (calls_++ % std::uint64_t(E.every) != 0) return;
     MN_TRACE_ZONE(nullptr, "twophase.lifecycle");
+    const float s = sim.config().spacing;
+    const PhaseParams& liquid = sim.phases()[kLiquid];
+    const float V0 = liquid.particleMass / liquid.restDensity;
     ParticleView P = sim.view();
     const std::size_t n = P.count;
-    const float h = sim.supportRadius();
-    const float s = sim.config().spacing;
-    const Vec3f up = normalized(-sim.config().gravity);
-    const bool hasUp = lengthSquared(up) > 0;  // without gravity there is no "surface above"
-    const NeighbourGrid& grid = sim.grid();
-    const NeighbourLists& nb = sim.neighbours();
-    const Vec3f* xs = cols.startPosition.data();
-    const float* colour = cols.colour.colour.data();
-    const Vec3f* normal = cols.colour.normal.data();
-    std::uint8_t* trapped = cols.trapped.data();
-    const double time = sim.time();
-    const EntrainmentConfig& E = config_.entrainment;
-    const bool escapeOn = config_.escape.enabled;
-    const float escapeColour = config_.escape.colour;
-    const NeighbourLists& bnb = sim.boundaryNeighbours();
-    const bool airListed = sim.phases().interacts[kAir][kAir];
-    const PhaseParams& liquid = sim.phases()[kLiquid];
-    const float rhoL = liquid.restDensity;
-    const float liquidVolume = liquid.particleMass / liquid.restDensity;
-    const float impactorDiameter = std::cbrt(6.0f * liquidVolume / std::numbers::pi_v<float>);
-    const float gravity = length(sim.config().gravity);
-    const float sigma = config_.surfaceTension;
+    voids_.build(jobs, sim.container(), std::span<const Vec3f>(P.position, n), std::span<const std::uint8_t>(P.phase, n), s);
 
-    // Trapped flags and escape test (air), entrainment candidates (liquid).
-    escape_.assign(n, 0);
-    // The trapped flags as they were before this scan (the scan updates the air's
-    // flags while liquid rows of other chunks read them: read the copy).
-    trappedBefore_.assign(trapped, trapped + n);
-    const std::uint8_t* wasTrapped = trappedBefore_.data();
-    const std::size_t grain = 512;
-    chunkCandidates_.resize(JobSystem::chunkCount(n, grain));
-    const bool entrain = E.enabled && E.maxPerStep > 0;
-    jobs.parallelFor("twophase.lifecycle.scan", n, grain, [&](IndexRange r, unsigned) {
-        std::vector<Candidate>& out = chunkCandidates_[r.begin / grain];
-        out.clear();
-        for (std::size_t i = r.begin; i < r.end; ++i) {
-            if (P.phase[i] == kAir) {
-                if (colour[i] >= kTrapColour) trapped[i] = 1;
-                if (!trapped[i] || colour[i] >= escapeColour) continue;
-                // Open above: no particle within h above it (it is at the free
-                // surface, not inside a bubble).
-                bool covered = false;
-                const Vec3f xi = xs[i];
-                if (airListed) {  // both phases are in the lists of an air particle
-                    for (const std::uint32_t k : nb.of(i))
-                        if (k != i && dot(xs[k] - xi, up) > kEscapeCoverHeight * h &&
-                            lengthSquared(xs[k] - xi) < h * h)
-                            covered = true;
-                } else {
-                    grid.forEachNeighbour(xi, h, [&](std::uint32_t k, float) {
-                        if (k != i && dot(xs[k] - xi, up) > kEscapeCoverHeight * h) covered = true;
-                    });
-                }
-                if (hasUp && !covered) {
-                    trapped[i] = 0;  // it has left the liquid
-                    escape_[i] = escapeOn ? 1 : 0;
-                }
-            } else if (entrain && colour[i] < E.surfaceColour && float(time) >= cols.nextEntrain[i]) {
-                const Vec3f xi = xs[i], vi = P.velocity[i];
-                // The colour field counts liquid only: next to a wall it is low
-                // although the particle is not at the free surface (the gap
-                // between the liquid and the wall particles). A particle with a
-                // wall in its support is not taken as an impactor.
-                if (!bnb.of(i).empty()) continue;
-                // Free surface, not a bubble's: the colour is also low next to air
-                // inside the liquid, but there the number density (both phases and
-                // the walls, Simulation's density stage) is full. Without this,
-                // the flow around entrained air makes more "impacts" (a chain).
-                if (!(P.density[i] < E.surfaceColour * rhoL)) continue;
-                // Approach speed of i and the liquid it meets; i must be at the top
-                // of the liquid: every liquid particle above it is one that hits it
-                // (a drop, a falling crest). Resting liquid above means a void in
-                // the bulk, not the free surface.
-                float best = 0;
-                bool buried = false;
-                int hits = 0;
-                for (const std::uint32_t j : nb.of(i)) {
-                    if (P.phase[j] != kLiquid) {
-                        // Next to trapped air: the surface of a bubble, not the free
-                        // surface (the flow around a bubble must not entrain more).
-                        if (wasTrapped[j]) buried = true;
-                        continue;
-                    }
-                    const Vec3f d = xs[j] - xi;
-                    const float len = length(d);
-                    if (len <= 0) continue;
-                    const float approach = dot(vi - P.velocity[j], d) / len;
-                    best = std::max(best, approach);
-                    hits += approach >= E.minImpactSpeed;
-                    if (hasUp && dot(d, up) > kEscapeCoverHeight * h && approach < E.minImpactSpeed) buried = true;
-                }
-                // A sheet of liquid hits i (several neighbours at once), not one
-                // particle jumping in the solver's surface noise.
-                if (buried || hits < kMinImpactHits) continue;
-                // Open sky: up to kImpactSkyHeight h above, no liquid but the
-                // liquid that hits it (a void or a bubble's underside in the bulk
-                // has resting liquid above it).
-                for (int k = 1; hasUp && k <= kImpactSkyHeight && !buried; ++k) {
-                    grid.forEachNeighbour(xi + up * (float(k) * h), 0.5f * h, [&](std::uint32_t j, float) {
-                        if (P.phase[j] != kLiquid || j == i) return;
-                        const Vec3f d = xs[j] - xi;
-                        const float len = length(d);
-                        if (len > 0 && dot(vi - P.velocity[j], d) / len < E.minImpactSpeed) buried = true;
-                    });
-                }
-                if (buried) continue;
-                if (!(best >= E.minImpactSpeed && length(normal[i]) * h > config_.surfaceThreshold)) continue;
-                // Oguz & Prosperetti 1990: the impactor (diameter d) entrains air only
-                // from the lower edge of the band on, We >= 41.3 Fr^0.179.
-                if (!impactEntrainsAir(best, impactorDiameter, gravity, rhoL, sigma)) continue;
-                // The site half a spacing outside i's surface must be empty (room for
-                // the air) and covered by liquid above (the liquid closes over it).
-                const Vec3f q = xi - normalized(normal[i]) * (0.5f * s);
-                bool crowded = false, covered = !hasUp;
-                grid.forEachNeighbour(q, h, [&](std::uint32_t k, float d2) {
-                    if (k == i) return;
-                    if (d2 < 0.36f * s * s) crowded = true;
-                    if (P.phase[k] == kLiquid && dot(xs[k] - q, up) > kEscapeCoverHeight * h) covered = true;
-                });
-                out.push_back({best, std::uint32_t(i), !crowded && covered});
-            }
+    // Every air particle's component: open (its bubble broke at the surface: escaped) or
+    // closed (trapped); a closed component's air volume decides whether the particles
+    // still resolve it.
+    const std::size_t comps = voids_.componentCount();
+    hasAir_.assign(comps, 0);
+    std::vector<double> airVolume(comps, 0.0);
+    component_.assign(n, AirVoids::kNone);
+    std::vector<std::uint32_t> escaped, handed;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (P.phase[i] != kAir) continue;
+        const std::int32_t c = voids_.componentAt(P.position[i]);
+        component_[i] = c;
+        if (c == AirVoids::kNone) continue;  // outside the grid (cannot happen inside the container)
+        hasAir_[std::size_t(c)] = 1;
+        airVolume[std::size_t(c)] += cols.volume[i] > 0 ? cols.volume[i] : V0;
+    }
+    const double resolvable = double(config_.handover.minVolume) * V0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (P.phase[i] != kAir) continue;
+        const std::int32_t c = component_[i];
+        if (c != AirVoids::kNone && voids_.open(c)) {
+            cols.trapped[i] = 0;
+            if (config_.escape.enabled) escaped.push_back(std::uint32_t(i));
+            continue;
         }
-    });
-
-    // Creation first (it appends rows, so the scanned rows stay valid): the
-    // fastest impacts first, ties by row (deterministic).
-    std::vector<Candidate> all;
-    for (const auto& c : chunkCandidates_) all.insert(all.end(), c.begin(), c.end());
-    std::size_t created = 0;
-    const float mA = sim.phases()[kAir].particleMass;
-    const float airVolume = mA / sim.phases()[kAir].restDensity;
-    if (!all.empty()) {
-        std::sort(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) {
-            return a.speed != b.speed ? a.speed > b.speed : a.row < b.row;
-        });
-        // Every impactor counts once per cooldown and brings volumeFraction of its
-        // volume of air; an air particle is made per air particle volume gathered.
-        for (const Candidate& c : all) cols.nextEntrain[c.row] = float(time) + E.cooldown;
-        entrainedVolume_ += double(all.size()) * double(E.volumeFraction) * double(liquidVolume);
-        std::size_t airNow = 0;
-        for (std::size_t i = 0; i < n; ++i) airNow += P.phase[i] == kAir;
-        const std::size_t cap = std::size_t(E.maxAirParticles);
-        const std::size_t room = airNow < cap ? cap - airNow : 0;
-        const std::size_t due = std::size_t(entrainedVolume_ / double(airVolume));
-        const std::size_t want = std::min({due, std::size_t(E.maxPerStep), room});
-        std::vector<Vec3f> pos, vel;
-        for (std::size_t k = 0; k < all.size() && pos.size() < want; ++k) {
-            if (!all[k].site) continue;
-            const std::uint32_t i = all[k].row;
-            // Half a spacing outside the liquid's surface at i (n = grad c points
-            // into the liquid), where the closing liquid traps the air.
-            pos.push_back(xs[i] - normalized(normal[i]) * (0.5f * s));
-            vel.push_back(P.velocity[i]);
-        }
-        entrainedVolume_ -= double(pos.size()) * double(airVolume);
-        // What could not be placed (no free covered site, the cap) is carried over,
-        // at most one step's worth.
-        entrainedVolume_ = std::min(entrainedVolume_, double(std::max(E.maxPerStep, 1)) * double(airVolume));
-        if (!pos.empty()) {
-            // Keep the new particles inside the walls.
-            const Container& box = sim.container();
-            const RigidTransform& T = box.transform();
-            for (Vec3f& q : pos) {
-                Vec3f local = T.applyInverse(q), nrm;
-                if (box.projectLocal(local, 0.25f * s, nrm)) q = T.apply(local);
-            }
-            const std::size_t first = sim.addParticles(pos, vel, kAir);
-            for (std::size_t k = first; k < first + pos.size(); ++k) {
-                cols.trapped[k] = 1;
-                cols.startPosition[k] = pos[k - first];
-                cols.startVelocity[k] = vel[k - first];
-                cols.colour.colour[k] = 0.5f;
-            }
-            created = pos.size();
+        cols.trapped[i] = 1;
+        const bool small = c == AirVoids::kNone || airVolume[std::size_t(c)] < resolvable;
+        if (!small) {
+            cols.covered[i] = 0;
+        } else if (config_.handover.enabled && ++cols.covered[i] >= config_.handover.after) {
+            handed.push_back(std::uint32_t(i));
         }
     }
-    diag.createdThisStep = created;
-    diag.airCreated += created;
-    diag.airMassCreated += double(created) * mA;
+    // Entrainment: closed voids without air, measured (continuous volume) before any row
+    // changes (the measure reads the step's grid, built on these rows). A void the
+    // particles would not resolve goes to the bubbles module at once.
+    struct NewAir {
+        std::vector<Vec3f> at;
+        Vec3f velocity;
+        float volume;
+    };
+    std::vector<NewAir> made;
+    struct Direct {
+        Vec3f at, velocity;
+        float volume;
+    };
+    std::vector<Direct> direct;
+    std::size_t airCount = 0, closed = 0;
+    for (std::size_t i = 0; i < n; ++i) airCount += P.phase[i] == kAir;
+    for (std::size_t c = 0; c < comps; ++c) {
+        if (voids_.open(std::int32_t(c))) continue;
+        ++closed;
+        if (!E.enabled || hasAir_[c]) continue;
+        if (double(voids_.cellCount(std::int32_t(c))) * s * s * s < 0.5 * E.minVolume * V0) continue;  // far too small
+        AirVoids::Measure m = voids_.measure(std::int32_t(c), sim.kernels(), sim.grid(),
+                                             std::span<const Vec3f>(P.position, n), std::span<const Vec3f>(P.velocity, n),
+                                             std::span<const std::uint8_t>(P.phase, n), V0);
+        if (m.volume < E.minVolume * V0) continue;
+        if (m.volume < resolvable) {
+            if (config_.handover.enabled) direct.push_back({m.emptiest.front(), m.velocity, m.volume});
+            continue;
+        }
+        const std::size_t N = std::clamp<std::size_t>(std::size_t(std::lround(m.volume / V0)), 1, m.emptiest.size());
+        if (airCount + N > std::size_t(E.maxAirParticles)) break;
+        airCount += N;
+        m.emptiest.resize(N);
+        made.push_back({std::move(m.emptiest), m.velocity, m.volume / float(N)});
+    }
+    diag.voids = closed;
 
-    // Removal (counted), from the highest old row down: a swap-remove moves the
-    // last row into the hole, and every flagged row above has gone already.
+    // Removals (escape, hand-over) from the highest row down: a swap-remove moves the last
+    // row into the hole, and the rows below stay where they are.
     Table& table = sim.table();
-    std::size_t escaped = 0;
-    for (std::size_t i = n; i-- > 0;) {
-        if (!escape_[i]) continue;
-        table.removeRow(i);
-        ++escaped;
+    if (!handed.empty() || !direct.empty()) {
+        Table& out = sim.world().addTable(kHandoverTable);
+        const HandoverColumns h = registerHandoverColumns(out);
+        auto hand = [&](Vec3f x, Vec3f v, float volume, bool born) {
+            const std::size_t k = out.add(1);
+            h.position[k] = x;
+            h.velocity[k] = v;
+            h.volume[k] = volume;
+            h.time[k] = sim.time();
+            h.born[k] = born ? 1 : 0;
+        };
+        for (const std::uint32_t i : handed)
+            hand(P.position[i], P.velocity[i], cols.volume[i] > 0 ? cols.volume[i] : V0, false);
+        for (const Direct& d : direct) hand(d.at, d.velocity, d.volume, true);
+        diag.entrainedSubgrid += direct.size();
     }
-    diag.escapedThisStep = escaped;
-    diag.airEscaped += escaped;
-    diag.airMassEscaped += double(escaped) * mA;
+    std::vector<std::uint32_t> gone(escaped);
+    gone.insert(gone.end(), handed.begin(), handed.end());
+    std::sort(gone.begin(), gone.end(), std::greater<>());
+    const float mAir = sim.phases()[kAir].particleMass;
+    for (const std::uint32_t i : gone) table.removeRow(i);
+    diag.airEscaped += escaped.size();
+    diag.escapedThisStep = escaped.size();
+    diag.airMassEscaped += double(escaped.size()) * mAir;
+    diag.airHandedOver += handed.size();
+    diag.handedOverThisStep = handed.size();
+
+    // Creation.
+    for (const NewAir& a : made) {
+        const std::size_t first = sim.addParticles(a.at, a.velocity, kAir);
+        for (std::size_t k = first; k < first + a.at.size(); ++k) {
+            cols.trapped[k] = 1;
+            cols.covered[k] = 0;
+            cols.volume[k] = a.volume;
+        }
+        diag.airCreated += a.at.size();
+        diag.createdThisStep += a.at.size();
+        diag.airMassCreated += double(a.at.size()) * mAir;
+    }
 }
 
 }  // namespace mn::sph::twophase

@@ -1,5 +1,6 @@
 #include "minnaert/sph/twophase/TwoPhase.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "minnaert/sph/twophase/Buoyancy_Thesis.h"
@@ -7,21 +8,22 @@
 
 namespace mn::sph::twophase {
 
-void configurePhases(const AirConfig& air, SceneConfig& sph) {
-    // DFSPH (src/solvers/DFSPH.cpp) is written with mass-weighted sums (m_j grad W):
-    // an air neighbour weighs m_air = m_liquid / 829, so the liquid's pressure does
-    // not feel the air, the liquid closes over every bubble and the air is squeezed
-    // out (unstable in the stability sweep). Until it has a volume-weighted form,
-    // air needs a weakly compressible solver.
-    if (air.enabled && sph.solver.method == "dfsph")
-        throw ConfigError(
-            "solver.method \"dfsph\" does not support the air phase (its mass-weighted sums do not see air "
-            "particles at the real density ratio, so the liquid collapses the bubbles): use \"wcsph\" or \"tait\" "
-            "with \"air\", or disable \"air\" (docs/TWOPHASE.md)");
+void configurePhases(AirConfig& air, SceneConfig& sph) {
+    const bool dfsph = sph.solver.method == "dfsph";
+    // The air's motion: in the DFSPH projection (number densities, added-mass inertia), or
+    // the weakly compressible solvers' drag / thesis coupling (AirCoupling.h).
+    if (!air.coupling.modelGiven) air.coupling.model = dfsph ? CouplingModel::Projection : CouplingModel::Drag;
+    if (air.enabled && dfsph && air.coupling.model != CouplingModel::Projection)
+        throw ConfigError(std::string("air.coupling.model \"") + couplingModelName(air.coupling.model) +
+                          "\" is for the weakly compressible solvers (\"wcsph\", \"tait\"); with \"dfsph\" the air "
+                          "moves in the projection: use \"projection\" (docs/TWOPHASE.md)");
+    if (air.enabled && !dfsph && air.coupling.model == CouplingModel::Projection)
+        throw ConfigError("air.coupling.model \"projection\" needs solver.method \"dfsph\" (the air moves in its "
+                          "projection); \"wcsph\" and \"tait\" take \"drag\" or \"thesis\" (docs/TWOPHASE.md)");
     PhaseParams& a = sph.phases[kAir];
     a.restDensity = air.restDensity;
     a.viscosity = air.viscosity;
-    a.particleMass = air.particleMass;  // 0: rho0 spacing^3 (Simulation::initialize)
+    a.particleMass = air.particleMass;  // 0: rho0 V0 (Simulation::initialize)
     a.stiffness = air.stiffness;        // 0: matched in TwoPhase::initialize
     a.colour = 0.0f;                    // 3.15
     sph.phases[kLiquid].colour = 1.0f;
@@ -31,15 +33,11 @@ void configurePhases(const AirConfig& air, SceneConfig& sph) {
     // air no density deficit. Required with real air: the mass estimate would
     // give an air particle in water ~829 times its rest density.
     if (air.enabled) sph.solver.densityEstimate = DensityEstimate::Number;
-    // Drag coupling: air-air pairs in the neighbour lists, so that the number
-    // density of an air particle counts the air around it (a bubble's air has
-    // the bubble's pressure) and the coupling and escape find the air around
-    // from the lists instead of a grid search. Table 3.1 (air-air: nothing)
-    // still holds for the motion: the coupling recomputes every air velocity
-    // from the step's start state, so the SPH's own air-air forces are
-    // discarded, and air-air pairs touch no liquid particle. The thesis model
-    // (a = f / rho for air) keeps table 3.1 in the lists.
-    if (air.enabled && air.coupling.model == CouplingModel::Drag) sph.phases.interacts[kAir][kAir] = true;
+    // Air-air pairs in the neighbour lists: the number density of an air particle counts
+    // the air around it, so the air of a bubble holds the bubble's volume (the projection,
+    // and the drag coupling's gas pressure). Table 3.1 (air-air: no force) still holds for
+    // the thesis model, which keeps them out.
+    if (air.enabled && air.coupling.model != CouplingModel::Thesis) sph.phases.interacts[kAir][kAir] = true;
 }
 
 TwoPhase::TwoPhase(Simulation& sim, const AirConfig& config)
@@ -60,19 +58,29 @@ void TwoPhase::initialize(JobSystem& jobs) {
     // pressure for the same relative compression when k_air rho0_air = k_liq rho0_liq.
     if (givenStiffness <= 0)
         ph[kAir].stiffness = ph[kLiquid].stiffness * ph[kLiquid].restDensity / ph[kAir].restDensity;
+    const bool projection = config_.coupling.model == CouplingModel::Projection;
+    // In the projection an air particle accelerates with its own mass plus the added mass
+    // of the liquid it displaces, C_m rho_liquid V0 (C_m = 1/2 for a sphere; Lamb 1932):
+    // the potential flow around a bubble a few particles wide is not resolved, and with its
+    // mass alone (1/829 of a liquid particle's) the same pressure gradient would throw it
+    // 829 times as far (the thesis's instability, 5.4.4). Released in still water it
+    // accelerates at (rho_l - rho_a) g / (rho_a + C_m rho_l) = 2 g, as a real bubble.
+    if (projection)
+        ph[kAir].inertia = ph[kAir].particleMass + config_.coupling.addedMass * ph[kLiquid].particleMass;
     diag_.airSeeded = lifecycle_.seed(jobs, sim_, cols_);
     // Forces after the scene's own (gravity, viscosity): colour field + 3.18, 3.21,
-    // and the record of the step's start state for the coupling.
+    // and (drag, thesis) the record of the step's start state for the coupling.
     sim_.addForce(std::make_unique<SurfaceTension_Thesis>(config_.surfaceTension, config_.surfaceThreshold));
-    sim_.addForce(std::make_unique<Buoyancy_Thesis>(config_.buoyancy));
-    sim_.addForce(std::make_unique<AirStepStart>(config_));
+    if (config_.buoyancy > 0) sim_.addForce(std::make_unique<Buoyancy_Thesis>(config_.buoyancy));
+    if (!projection) sim_.addForce(std::make_unique<AirStepStart>(config_));
     updateCounts();
 }
 
 void TwoPhase::afterStep(JobSystem& jobs, float dt) {
     if (!config_.enabled) return;
     if (!initialized_) initialize(jobs);
-    coupling_.apply(jobs, sim_, cols_, dt, diag_);
+    if (config_.coupling.model != CouplingModel::Projection) coupling_.apply(jobs, sim_, cols_, dt, diag_);
+    else airMotion(jobs);
     lifecycle_.update(jobs, sim_, cols_, dt, diag_);
     diag_.step = sim_.stepCount();
     updateCounts();
@@ -99,6 +107,16 @@ int TwoPhase::advance(JobSystem& jobs, double duration) {
             throw SimulationError("twophase: more than maxSubsteps substeps for one advance");
     }
     return n;
+}
+
+void TwoPhase::airMotion(JobSystem&) {
+    const ParticleView P = sim_.view();
+    const float h = sim_.supportRadius(), dt = sim_.diagnostics().dt;
+    float vmax = 0;
+    for (std::size_t i = 0; i < P.count; ++i)
+        if (P.phase[i] == kAir) vmax = std::max(vmax, length(P.velocity[i]));
+    diag_.maxAirSpeed = vmax;
+    diag_.maxAirDisplacement = h > 0 ? vmax * dt / h : 0.0f;
 }
 
 void TwoPhase::updateCounts() {

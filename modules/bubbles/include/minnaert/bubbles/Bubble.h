@@ -13,7 +13,8 @@ struct Bubble {
     std::uint32_t id = 0;             // persistent id given by the tracker (0 = not tracked yet)
     std::uint32_t particleCount = 0;  // air particles
     std::uint32_t cellCount = 0;      // grid cells
-    float volume = 0;                 // air volume = count * air particle volume [m^3]
+    float volume = 0;                 // air volume [m^3]: what its particles carry (ClusterInput::volumes),
+                                      // else count * air particle volume
     float radiusVolume = 0;           // volume-equivalent sphere (3 V / (4 pi))^(1/3) [m]
     float radiusFarthest = 0;         // thesis 4.2.2: half the largest distance between two
                                       // of its air particles [m] (0 for a single particle)

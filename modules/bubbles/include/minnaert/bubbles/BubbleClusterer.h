@@ -75,6 +75,7 @@ struct ClusterInput {
     std::span<const Vec3f> velocities;  // optional (empty: zero velocity)
     std::span<const float> pressures;   // required for TrappedCriterion::Pressure
     std::span<const std::uint8_t> wasTrapped{};  // optional: 1 = in a bubble last frame (hysteresis)
+    std::span<const float> volumes{};   // optional: air volume each particle carries [m^3] (0: airParticleVolume)
 };
 
 struct BubbleSet {

@@ -47,6 +47,15 @@ public:
     void subgrid(JobSystem& jobs, double time, double dt, std::span<const Vec3f> positions,
                  std::span<const Entity> ids);
     void emit();
+    // Bubbles handed over by the resolved model (after cluster, before subgrid): each a
+    // sub-grid bubble of that volume's radius (SubgridBubbles::adopt).
+    struct Handover {
+        Vec3f position{};
+        float volume = 0;  // [m^3]
+        double time = 0;
+        bool born = false;
+    };
+    void adopt(std::span<const Handover> handovers);
     // All four.
     void runFrame(JobSystem& jobs, double time, double dt, const ClusterInput& input, std::span<const Entity> ids);
 

@@ -95,6 +95,10 @@ public:
     // `count` bubbles from the splash spectrum around `point` (within `spread` [m]).
     void spawnSplash(double time, Vec3f point, std::size_t count, float spread, std::vector<BubbleEvent>& events,
                      float depth = 0.0f);
+    // A bubble the resolved model hands over (AirLifecycle.h in the sph module): `born`, a
+    // new bubble (a Created event); else the continuation of a resolved one that the
+    // particles no longer resolve (no event: it rings no more for changing model).
+    void adopt(double time, Vec3f point, float radius, bool born, std::vector<BubbleEvent>& events, float depth = 0.0f);
     // moves live bubbles (liquid velocity + rise) and pops those at the surface.
     void advance(double time, double dt, const BubbleClusterer& clusterer, std::vector<BubbleEvent>& events);
 

@@ -62,6 +62,13 @@ struct PhaseTable {
     PhaseParams& operator[](std::uint8_t p) { return phase[p]; }
 };
 
+// m / inertia of a phase: the share of a force's m a that a particle of this phase turns
+// into acceleration (1 unless the phase carries an added mass; forces of physical origin
+// multiply by it: gravity, viscosity, surface tension, buoyancy).
+inline float inertiaScale(const PhaseParams& p) {
+    return p.inertia > 0 && p.particleMass > 0 ? p.particleMass / p.inertia : 1.0f;
+}
+
 // Typed handles to the particle columns (resolved once).
 struct ParticleColumns {
     Column<Vec3f> position, velocity, acceleration;

@@ -14,13 +14,12 @@
 //     "buoyancy": 0.0,             // b of 3.21 (extra buoyancy on top of the pressure term)
 //     "blocks": [ {"shape": "box", "min": [..], "max": [..]}, {"shape": "sphere", "center": [..], "radius": r},
 //                 {"shape": "cylinder", "center": [..] (base), "radius": r, "height": H} ],
-//     "entrainment": {"enabled": true, "minImpactSpeed": 0.6, "surfaceColour": 0.8,
-//                     "volumeFraction": 0.064, "maxPerStep": 8, "cooldown": 0.05,
-//                     "maxAirParticles": 4000},
-//     "escape": {"enabled": true, "colour": 0.3},
-//     "coupling": {"model": "drag", "dragCoefficient": 2.667, "addedMass": 0.5,
-//                  "maxAcceleration": 200, "maxDisplacement": 0.25, "twoWay": true,
-//                  "airPressure": true}
+//     "entrainment": {"enabled": true, "every": 1, "minVolume": 0.5, "maxAirParticles": 2000},
+//     "escape": {"enabled": true},
+//     "handover": {"enabled": true, "after": 3},
+//     "coupling": {"model": "projection" | "drag" | "thesis", "addedMass": 0.5,
+//                  (drag, thesis:) "dragCoefficient": 2.667, "maxAcceleration": 200,
+//                  "maxDisplacement": 0.25, "twoWay": true, "airPressure": true}
 //   }
 #include <cstdint>
 #include <string>
@@ -47,48 +46,51 @@ struct AirBlock {
     bool contains(Vec3f p) const;
 };
 
-// Creation of air where the liquid entrains it (AirLifecycle.h): a liquid
-// particle at the free surface (colour, walls counted as liquid, below
-// surfaceColour) that hits the liquid it meets at a relative normal speed V is
-// an impactor of diameter d = (6 V_p / pi)^(1/3) (V_p its volume). It entrains
-// air only when its Weber number reaches the lower edge of the entrainment band
-// of Oguz & Prosperetti 1990 / Prosperetti & Oguz 1993,
-//     We >= 41.3 Fr^0.179,  Fr = V^2 / (g d),  We = rho V^2 d / sigma  (d the DIAMETER),
-// and V >= minImpactSpeed (a floor above the solver's surface noise). Each
-// impactor (once per cooldown) adds volumeFraction * V_p to the entrained-air
-// volume; an air particle is made whenever that volume reaches one air
-// particle's volume.
+// Creation of air where the liquid closes over air (AirLifecycle.h, AirVoids.h): every
+// `every` steps the empty space the liquid encloses is found; an enclosed void of at least
+// minVolume particle volumes with no air particle in it becomes round(V / V0) air
+// particles (at least one), which carry its measured volume V between them. Nothing is
+// made above maxAirParticles.
 struct EntrainmentConfig {
-    bool enabled = false;
-    float minImpactSpeed = 0.6f;   // [m/s] floor on the relative normal speed of the impact
-    float surfaceColour = 0.8f;    // colour (0..1) below which a liquid particle is at the surface
-    float volumeFraction = 0.064f; // entrained air volume / impactor volume ((0.2 mm / 0.5 mm)^3, see AirLifecycle.h)
-    int maxPerStep = 8;            // new air particles per step at most
-    float cooldown = 0.05f;        // [s] one liquid particle counts as an impactor at most once per cooldown
-    int maxAirParticles = 4000;    // no creation above this air count
+    bool enabled = true;
+    int every = 1;                 // steps between void searches
+    float minVolume = 0.5f;        // [particle volumes V0] smallest void made into air
+    int maxAirParticles = 2000;    // no creation above this air count
 };
 
-// Removal of air that has been trapped (submerged) and reaches the free surface:
-// its colour field falls below `colour` (it has left the liquid). Counted.
+// Removal of air whose void has opened to the sky (the bubble reached the free
+// surface and broke): counted as escaped.
 struct EscapeConfig {
     bool enabled = true;
-    float colour = 0.3f;           // colour (0..1) below which trapped air has escaped
+};
+
+// Hand-over of air the particles do not resolve: the air particles of a bubble whose air
+// volume is below minVolume particle volumes (about two spacings across: 4.2 V0) for
+// `after` void searches in a row are removed and handed to the bubbles module as sub-grid
+// bubbles of their volume (table "air.handovers", AirLifecycle.h); an entrained void
+// below it is handed over at once.
+struct HandoverConfig {
+    bool enabled = true;
+    float minVolume = 4.2f;        // [particle volumes V0]
+    int after = 3;
 };
 
 enum class CouplingModel {
-    Drag,    // air velocity relaxes to the local mixture velocity (Ihmsen et al. 2011),
-             // with Froude-Krylov pressure force, added mass and quadratic drag
-    Thesis,  // the thesis's explicit a = f / rho (3.11) for air, with an acceleration clamp only
+    Projection,  // air in the DFSPH projection (number densities), moved with the inertia of
+                 // its mass plus the added mass of the liquid it displaces (TWOPHASE.md)
+    Drag,        // WCSPH: air velocity relaxes to the local mixture velocity (Ihmsen et al.
+                 // 2011), with Froude-Krylov pressure force, added mass and quadratic drag
+    Thesis,      // WCSPH: the thesis's explicit a = f / rho (3.11) for air, with an acceleration clamp only
 };
-
 struct CouplingConfig {
-    CouplingModel model = CouplingModel::Drag;
+    CouplingModel model = CouplingModel::Projection;
+    bool modelGiven = false;              // the scene named a model (else: projection with DFSPH, drag otherwise)
     float dragCoefficient = 8.0f / 3.0f;  // C_d of the quadratic drag (spherical-cap bubbles)
-    float addedMass = 0.5f;               // C_m (sphere)
-    float maxAcceleration = 200.0f;       // [m/s^2] clamp on an air particle's acceleration
-    float maxDisplacement = 0.25f;        // time-step limit: air moves <= this * h per step
+    float addedMass = 0.5f;               // C_m (sphere; Lamb 1932): the inertia of air carries C_m rho_liquid V
+    float maxAcceleration = 200.0f;       // [m/s^2] clamp on an air particle's acceleration (drag, thesis)
+    float maxDisplacement = 0.25f;        // time-step limit: air moves <= this * h per step (drag, thesis)
     bool twoWay = true;                   // drag reaction on the liquid
-    bool airPressure = true;              // gas pressure between the air particles of a bubble
+    bool airPressure = true;              // gas pressure between the air particles of a bubble (drag)
 };
 
 struct AirConfig {
@@ -103,6 +105,7 @@ struct AirConfig {
     std::vector<AirBlock> blocks;
     EntrainmentConfig entrainment{};
     EscapeConfig escape{};
+    HandoverConfig handover{};
     CouplingConfig coupling{};
 };
 

@@ -66,7 +66,8 @@ struct TwoPhaseColumns {
     Column<Vec3f> startPosition;  // "twophase.startPosition": position at the step's start [m]
     Column<Vec3f> startVelocity;  // "twophase.startVelocity": velocity when forces run [m/s]
     Column<std::uint8_t> trapped; // "twophase.trapped": air that has been inside the liquid
-    Column<float> nextEntrain;    // "twophase.nextEntrain": liquid may entrain again after [s]
+    Column<float> volume;         // "air.volume": volume of air an air particle carries [m^3]
+    Column<std::uint8_t> covered; // "twophase.covered": void searches in a row the liquid covered it
     ColourColumns colour;
 };
 TwoPhaseColumns registerTwoPhaseColumns(Table& table);

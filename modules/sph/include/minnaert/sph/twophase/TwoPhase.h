@@ -29,11 +29,11 @@
 
 namespace mn::sph::twophase {
 
-// Sets the air entry of the phase table (rest density, viscosity, mass,
-// stiffness when given) and the number-density estimate when air is enabled.
-// Throws mn::ConfigError when air is enabled with solver.method "dfsph" (not
-// supported with air: docs/TWOPHASE.md).
-void configurePhases(const AirConfig& air, SceneConfig& sph);
+// Sets the air entry of the phase table (rest density, viscosity, mass, stiffness when
+// given), the number-density estimate and the air-air pairs when air is enabled, and
+// resolves the coupling model when the scene named none (projection with "dfsph", drag
+// with "wcsph"/"tait"). Throws mn::ConfigError for a model the solver does not take.
+void configurePhases(AirConfig& air, SceneConfig& sph);
 
 class TwoPhase {
 public:
@@ -62,6 +62,7 @@ public:
     void updateCounts();
 
 private:
+    void airMotion(JobSystem& jobs);  // projection model: the air's speed diagnostics
     Simulation& sim_;
     AirConfig config_;
     TwoPhaseColumns cols_{};
