@@ -9,6 +9,7 @@ mn_add_test(test_sandbox
     test_scene_loading.cpp
     test_runs.cpp
     test_graph_doc.cpp
+    test_behaviour.cpp
   LIBS mn_sandbox_core
   LABELS sandbox)
 add_dependencies(test_sandbox minnaert-sandbox)
