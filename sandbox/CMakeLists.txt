@@ -14,4 +14,6 @@ endforeach()
 option(MN_BUILD_APP "Build the sandbox app (needs the modules)" ON)
 if(MN_BUILD_APP AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
   add_subdirectory(app)
+  # bench_scene runs scenes as the app does (it links the app's core library).
+  add_subdirectory(bench/scene)
 endif()

@@ -37,7 +37,7 @@ TEST_CASE("air config: absent means liquid only; defaults are air and water at 2
     CHECK_FALSE(c.coupling.modelGiven);
     CHECK(c.coupling.addedMass == doctest::Approx(0.5));
     CHECK(c.entrainment.enabled);
-    CHECK(c.entrainment.every == 1);
+    CHECK(c.entrainment.every == 2);
     CHECK(c.entrainment.minVolume == doctest::Approx(0.5));
     CHECK(c.escape.enabled);
     CHECK(c.handover.enabled);

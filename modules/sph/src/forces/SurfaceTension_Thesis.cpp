@@ -9,6 +9,11 @@ namespace mn::sph::twophase {
 
 void SurfaceTension_Thesis::apply(ForceContext& ctx) {
     MN_TRACE_ZONE(ctx.trace, "twophase.surfaceTension");
+    // No air particle, no water-air interface inside the liquid: at these spacings the free
+    // surface's own tension is about 1 % of gravity, and the colour field (the air coupling's
+    // and the life cycle's input otherwise) is not needed.
+    std::uint8_t only = kLiquid;
+    if (singlePhase(ctx.particles, &only) && only == kLiquid) return;
     const ColourColumns cols = registerColourColumns(ctx.table);
     computeColourField(ctx, cols);
     lastStep_ = ctx.step;

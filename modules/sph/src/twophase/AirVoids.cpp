@@ -72,14 +72,21 @@ void AirVoids::build(JobSystem& jobs, const Container& container, std::span<cons
             }
         });
     }
-    // Components of the empty cells, in ascending cell order (breadth first).
+    // Rows more than two above the highest liquid particle are the open air (no component
+    // search there): the search runs up to that row, and a component reaching it is open.
+    float liquidTop = lo.y;
+    for (std::size_t i = 0; i < positions.size(); ++i)
+        if (phase[i] == 0) liquidTop = std::max(liquidTop, T.applyInverse(positions[i]).y);
+    const int topRow = std::min(int(d[1]) - 1, int(std::floor((liquidTop - lo.y) * inv)) + 2);
+    // Components of the empty cells, in ascending cell order of their first cell (breadth first).
     label_.assign(cells, kNone);
     open_.clear();
     compCells_.assign(1, 0);
     cellList_.clear();
     auto open = [&](std::uint32_t c) { return kind_[c] == 0 || kind_[c] == 3; };
+    auto row = [&](std::uint32_t c) { return int((c / d[0]) % d[1]); };
     for (std::uint32_t start = 0; start < cells; ++start) {
-        if (!open(start) || label_[start] != kNone) continue;
+        if (!open(start) || label_[start] != kNone || row(start) > topRow) continue;
         const std::int32_t comp = std::int32_t(open_.size());
         bool top = false;
         queue_.assign(1, start);
@@ -89,21 +96,25 @@ void AirVoids::build(JobSystem& jobs, const Container& container, std::span<cons
             cellList_.push_back(c);
             const int x = int(c % d[0]), y = int((c / d[0]) % d[1]), z = int(c / (d[0] * d[1]));
             // Open: within one cell of the top of the interior (the rim or the lid; the grid's
-            // last row may lie past it, solid).
-            if (lo.y + (float(y) + 1.5f) * spacing >= hi.y) top = true;
+            // last row may lie past it, solid), or at the last row searched.
+            if (y >= topRow || lo.y + (float(y) + 1.5f) * spacing >= hi.y) top = true;
             const int nb[6][3] = {{x - 1, y, z}, {x + 1, y, z}, {x, y - 1, z}, {x, y + 1, z}, {x, y, z - 1}, {x, y, z + 1}};
             for (const auto& n : nb) {
                 if (n[0] < 0 || n[1] < 0 || n[2] < 0 || n[0] >= int(d[0]) || n[1] >= int(d[1]) || n[2] >= int(d[2])) continue;
                 const std::uint32_t m = index(n[0], n[1], n[2]);
-                if (!open(m) || label_[m] != kNone) continue;
+                if (!open(m) || label_[m] != kNone || n[1] > topRow) continue;
                 label_[m] = comp;
                 queue_.push_back(m);
             }
         }
-        std::sort(cellList_.begin() + compCells_.back(), cellList_.end());
         compCells_.push_back(std::uint32_t(cellList_.size()));
         open_.push_back(top ? 1 : 0);
     }
+    // The rows above the search: one open component without a cell list.
+    topRow_ = topRow;
+    skyAbove_ = std::int32_t(open_.size());
+    compCells_.push_back(std::uint32_t(cellList_.size()));
+    open_.push_back(1);
 }
 
 std::int32_t AirVoids::componentAt(Vec3f p) const {
@@ -111,6 +122,7 @@ std::int32_t AirVoids::componentAt(Vec3f p) const {
     const Vec3f l = container_->transform().applyInverse(p) - origin_;
     const int x = int(std::floor(l.x / cell_)), y = int(std::floor(l.y / cell_)), z = int(std::floor(l.z / cell_));
     if (x < 0 || y < 0 || z < 0 || x >= int(dims_[0]) || y >= int(dims_[1]) || z >= int(dims_[2])) return kNone;
+    if (y > topRow_) return skyAbove_;
     return label_[index(x, y, z)];
 }
 

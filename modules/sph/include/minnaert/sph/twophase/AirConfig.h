@@ -14,7 +14,7 @@
 //     "buoyancy": 0.0,             // b of 3.21 (extra buoyancy on top of the pressure term)
 //     "blocks": [ {"shape": "box", "min": [..], "max": [..]}, {"shape": "sphere", "center": [..], "radius": r},
 //                 {"shape": "cylinder", "center": [..] (base), "radius": r, "height": H} ],
-//     "entrainment": {"enabled": true, "every": 1, "minVolume": 0.5, "maxAirParticles": 2000},
+//     "entrainment": {"enabled": true, "every": 2, "minVolume": 0.5, "maxAirParticles": 2000},
 //     "escape": {"enabled": true},
 //     "handover": {"enabled": true, "after": 3},
 //     "coupling": {"model": "projection" | "drag" | "thesis", "addedMass": 0.5,
@@ -53,7 +53,7 @@ struct AirBlock {
 // made above maxAirParticles.
 struct EntrainmentConfig {
     bool enabled = true;
-    int every = 1;                 // steps between void searches
+    int every = 2;                 // steps between void searches
     float minVolume = 0.5f;        // [particle volumes V0] smallest void made into air
     int maxAirParticles = 2000;    // no creation above this air count
 };

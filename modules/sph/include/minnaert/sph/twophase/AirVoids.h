@@ -21,7 +21,8 @@
 // the smallest bubble the particles resolve. Smaller air is sub-grid (AirLifecycle.h).
 //
 // Deterministic: the marking is a set union (the same on any thread count), the
-// components are labelled in ascending cell order.
+// components are labelled in ascending order of their first cell. Rows more than two
+// above the highest liquid particle are not searched: they are the open air.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -88,6 +89,8 @@ private:
     std::vector<std::uint8_t> open_;     // per component: reaches the top layer
     std::vector<std::uint32_t> compCells_, cellList_;  // component c's cells at cellList_[compCells_[c], compCells_[c+1])
     std::vector<std::uint32_t> queue_;
+    int topRow_ = 0;                // rows above it: the open air, not searched
+    std::int32_t skyAbove_ = kNone; // its component
 };
 
 }  // namespace mn::sph::twophase

@@ -6,7 +6,8 @@
 //   a_i  += f_i^s / rho_i                    (3.11)
 //
 // applied only where |n_i| h > threshold (in the bulk n ~ 0 and n / |n| is
-// noise). The colour field (c, n, lap c; ColourField.h) is computed here once
+// noise), and only while there is air: without an air particle nothing is computed (the
+// free surface's own tension is about 1 % of gravity at these spacings). The colour field (c, n, lap c; ColourField.h) is computed here once
 // per step and kept in the particle table's twophase.* columns for the air
 // coupling, entrainment, escape and diagnostics.
 //

@@ -1,0 +1,2 @@
+add_executable(bench_scene bench_scene.cpp)
+target_link_libraries(bench_scene PRIVATE mn_sandbox_core)
