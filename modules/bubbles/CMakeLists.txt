@@ -8,6 +8,7 @@ mn_add_module(bubbles
     src/Entrainment.cpp
     src/SubgridBubbles.cpp
     src/EventAcoustics.cpp
+    src/Excitation.cpp
     src/BubblesConfig.cpp
     src/BubblePipeline.cpp
     src/BubblesModule.cpp

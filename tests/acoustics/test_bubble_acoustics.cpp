@@ -19,7 +19,11 @@ TEST_CASE("BubbleAcoustics: Minnaert at local pressure, glide xi d, amplitude gr
     CHECK(a.glideRate == doctest::Approx(0.1 * a.decayRate));
     CHECK(a.audible);
     CHECK(ac.evaluate(2e-3, 0.5).amplitude > a.amplitude);
-    CHECK(ac.evaluate(2e-3, 0.5).amplitude / a.amplitude == doctest::Approx(std::pow(2.0, 1.5)));
+    // A monopole at a given excitation eps radiates p = rho w0^2 R0^3 eps / r (Leighton 1994):
+    // the amplitudes of two sizes stand as w0^2 R0^3 does.
+    const auto b = ac.evaluate(2e-3, 0.5);
+    const double wa = 2 * M_PI * a.frequency, wb = 2 * M_PI * b.frequency;
+    CHECK(b.amplitude / a.amplitude == doctest::Approx(wb * wb * 8e-9 / (wa * wa * 1e-9)).epsilon(0.01));
 }
 
 TEST_CASE("BubbleAcoustics: culls what nobody hears") {
@@ -31,7 +35,7 @@ TEST_CASE("BubbleAcoustics: culls what nobody hears") {
     CHECK(ac.evaluate(1e-3, 0.1).audible);
     AcousticsConfig quiet;
     quiet.minAmplitude = 0.5;
-    CHECK_FALSE(BubbleAcoustics(quiet).evaluate(0.3e-3, 0.1).audible);  // (0.3)^1.5 = 0.16
+    CHECK_FALSE(BubbleAcoustics(quiet).evaluate(0.3e-3, 0.1).audible);  // 0.3 mm: 0.3
 }
 
 TEST_CASE("BubbleAcoustics: Strasberg option raises the pitch near the surface") {

@@ -57,7 +57,12 @@ TEST_CASE("Pipeline: a rising bubble's created and popped events reach the ring 
         std::vector<Vec3f> air;
         for (Vec3f q : b) air.push_back(q + Vec3f{0, y, 0});
         auto p = scene(air, 0.3f);
-        pipe.runFrame(jobs, t, 1.0 / 60, {p.position, p.phase, p.velocity, {}}, p.id);
+        pipe.runFrame(jobs, t + 1.0 / 60, 1.0 / 60, {p.position, p.phase, p.velocity, {}}, p.id);
+        // an event happened inside the frame that saw it, not at its end
+        for (const BubbleEvent& e : pipe.frameEvents()) {
+            CHECK(e.time <= t + 1.0 / 60);
+            CHECK(e.time > t);
+        }
     }
     std::vector<BubbleEvent> got;
     BubbleEvent e;
@@ -163,7 +168,7 @@ TEST_CASE("BubblesModule: frame systems on the engine fill the ring from the par
 TEST_CASE("readBubblesConfig: keys, defaults from spacing and gravity, errors name the field") {
     auto s = ConfigReader::fromString(R"({"spacing": 0.01, "gravity": [0, 0, -9.81],
         "bubbles": {"criterion": "pressure", "pressureThreshold": 50, "radius": "farthest",
-                    "subgrid": {"enabled": false, "seed": 7}},
+                    "subgrid": {"enabled": false, "seed": 7}, "excitation": {"merged": 0.5, "retrigger": 0.1}},
         "acoustics": {"damping": "vanDenDoel"}})");
     const BubblesConfig c = readBubblesConfig(s);
     CHECK(c.cluster.criterion == TrappedCriterion::Pressure);
@@ -175,6 +180,11 @@ TEST_CASE("readBubblesConfig: keys, defaults from spacing and gravity, errors na
     CHECK_FALSE(c.subgrid.enabled);
     CHECK(c.subgrid.seed == 7);
     CHECK(c.acoustics.damping == acoustics::DampingModel::VanDenDoel);
+    CHECK(c.excitation.merged == 0.5f);
+    CHECK(c.excitation.retrigger == 0.1);
+    CHECK(c.excitation.created == 1.0f);
+    auto exc = ConfigReader::fromString(R"({"bubbles": {"excitation": {"popped": -1}}})");
+    CHECK_THROWS_WITH_AS(readBubblesConfig(exc), doctest::Contains("popped"), ConfigError);
     auto typo = ConfigReader::fromString(R"({"bubbles": {"criterium": "all"}})");
     CHECK_THROWS_AS(readBubblesConfig(typo), ConfigError);
     auto bad = ConfigReader::fromString(R"({"bubbles": {"criterion": "colour"}})");

@@ -201,8 +201,11 @@ TEST_CASE("Sub-grid: bubbles ride the liquid, rise at terminal speed and pop at 
     CHECK(events[1].kind == BubbleEventKind::Popped);
     CHECK(events[1].bubbleId == events[0].bubbleId);
     CHECK((events[1].flags & kAtSurface) != 0);
-    // popped when the depth reached its radius: t ~ (0.05 - R) / rise
-    CHECK(events[1].time == doctest::Approx((0.05 - R) / rise).epsilon(0.05));
+    // popped when the depth reached its radius, t = (0.05 - R) / rise: inside the frame that
+    // found it (dt = 8 ms), where its depth met its radius
+    CHECK(events[1].time == doctest::Approx((0.05 - R) / rise).epsilon(0.002));
+    CHECK(events[1].time <= t);
+    CHECK(events[1].time > t - dt);
 }
 
 TEST_CASE("Sub-grid: disabled in the scene means nothing spawns") {
@@ -239,4 +242,52 @@ TEST_CASE("Sub-grid: a plunging surface sheet entrains bubbles - a resting pool 
     sg.update(jobs, 0.1, 1.0 / 60, cl, p.position, p.id, events);
     CHECK(events.size() > 10);
     for (auto& e : events) CHECK(e.position.y < 0.25f);
+    // A Poisson process over the frame: births spread uniformly over (0.1 - dt, 0.1], not at its end.
+    const double dt = 1.0 / 60;
+    double sum = 0, sum2 = 0;
+    for (auto& e : events) {
+        CHECK(e.time <= 0.1);
+        CHECK(e.time > 0.1 - dt);
+        const double u = (e.time - (0.1 - dt)) / dt;
+        sum += u;
+        sum2 += u * u;
+    }
+    const double n = double(events.size()), mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+    CHECK(mean == doctest::Approx(0.5).epsilon(0.5 / std::sqrt(n) * 3 / 0.5));
+    CHECK(sd == doctest::Approx(std::sqrt(1.0 / 12)).epsilon(0.3));
+}
+
+TEST_CASE("Sub-grid: an impact's bubbles are born when the drop touches the pool, inside the frame") {
+    SerialJobSystem jobs;
+    SubgridConfig c = subgridConfig();
+    c.irregularMeanCount = 40;
+    c.splashes = false;
+    SubgridBubbles sg(c);
+    BubbleClusterer cl(clusterConfig());
+    const float surface = 0.2f, V = 8.0f, r = 0.0201f;
+    const double dt = 1.0 / 60;
+    float lowest = 1e9f, top = -1e9f;
+    auto frame = [&](float centreY, std::vector<BubbleEvent>& events, double t) {
+        auto p = mnt::pool(dx, {0.4f, 0.2f, 0.4f}, surface, [](Vec3f) { return false; });
+        for (const Vec3f& q : p.position) top = std::max(top, q.y);
+        for (float z = -r; z <= r; z += dx)
+            for (float y = -r; y <= r; y += dx)
+                for (float x = -r; x <= r; x += dx)
+                    if (x * x + y * y + z * z <= r * r) {
+                        p.add(Vec3f{0.2f + x, centreY + y, 0.2f + z}, 0, {0, -V, 0});
+                        if (t == 0) lowest = std::min(lowest, centreY + y);
+                    }
+        cl.cluster(jobs, {p.position, p.phase, p.velocity, {}});
+        sg.update(jobs, t, dt, cl, p.position, p.id, events);
+    };
+    std::vector<BubbleEvent> events;
+    frame(0.3f, events, 0.0);
+    frame(0.3f - V * float(dt), events, dt);  // now inside the pool's top
+    REQUIRE(sg.impacts().size() == 1);
+    REQUIRE(!events.empty());
+    // its lowest particle, falling at V, reached the pool's top particle (lowest - top) / V after 0
+    const double contact = (lowest - top) / V;
+    REQUIRE(contact < dt);
+    CHECK(sg.impacts()[0].time == doctest::Approx(contact).epsilon(1e-3));
+    for (auto& e : events) CHECK(e.time == doctest::Approx(contact).epsilon(1e-3));
 }

@@ -46,6 +46,11 @@ BubbleEvent BubbleTracker::makeEvent(double time, BubbleEventKind kind, const Bu
     return e;
 }
 
+float BubbleTracker::lastRadius(std::uint32_t id) const {
+    const auto it = std::lower_bound(live_.begin(), live_.end(), id, [](const Live& l, std::uint32_t v) { return l.id < v; });
+    return it != live_.end() && it->id == id ? eventRadius(it->last, config_) : 0.0f;
+}
+
 void BubbleTracker::trappedLastUpdate(std::span<const Entity> ids, std::vector<std::uint8_t>& out) const {
     out.assign(ids.size(), 0);
     if (stamp_ == 0) return;
@@ -119,12 +124,18 @@ void BubbleTracker::update(double time, BubbleSet& set, std::span<const Entity> 
         if (keep != 0) {
             bub.id = keep;
             for (std::size_t j = first; j < k; ++j)
-                if (overlaps_[j].prevId != keep && bestOf(overlaps_[j].prevId) == b)
-                    events.push_back(makeEvent(time, BubbleEventKind::Merged, bub, keep, overlaps_[j].prevId));
+                if (overlaps_[j].prevId != keep && bestOf(overlaps_[j].prevId) == b) {
+                    BubbleEvent e = makeEvent(time, BubbleEventKind::Merged, bub, keep, overlaps_[j].prevId);
+                    e.otherRadius = lastRadius(overlaps_[j].prevId);
+                    events.push_back(e);
+                }
         } else {
             bub.id = nextId_++;
-            events.push_back(makeEvent(time, parent ? BubbleEventKind::Split : BubbleEventKind::Created, bub,
-                                       bub.id, parent));
+            BubbleEvent e = makeEvent(time, parent ? BubbleEventKind::Split : BubbleEventKind::Created, bub, bub.id,
+                                      parent);
+            if (parent) e.otherRadius = lastRadius(parent);
+            if (prevStamp == 0) e.flags |= kInitial;
+            events.push_back(e);
         }
         nextLive.push_back({bub.id, bub});
     }

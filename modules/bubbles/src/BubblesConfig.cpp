@@ -84,6 +84,16 @@ BubblesConfig readBubblesConfig(ConfigReader& scene) {
     g.maxLifetime = s.number("maxLifetime", g.maxLifetime, {.min = 0, .max = 1e6, .exclusiveMin = true});
     g.seed = std::uint32_t(s.integer("seed", int(g.seed), {.min = 0, .max = 2147483647}));
     s.finish();
+
+    ConfigReader x = r.object("excitation");
+    ExcitationConfig& ex = c.excitation;
+    ex.created = float(x.number("created", ex.created, {.min = 0, .max = 100}));
+    ex.split = float(x.number("split", ex.split, {.min = 0, .max = 100}));
+    ex.merged = float(x.number("merged", ex.merged, {.min = 0, .max = 100}));
+    ex.popped = float(x.number("popped", ex.popped, {.min = 0, .max = 100}));
+    ex.submergedOnly = x.boolean("submergedOnly", ex.submergedOnly);
+    ex.retrigger = x.number("retrigger", ex.retrigger, {.min = 0, .max = 1e3});
+    x.finish();
     r.finish();
     // cross-field checks with the classes' own messages
     BubbleClusterer check1(c.cluster);

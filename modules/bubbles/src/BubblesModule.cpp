@@ -62,7 +62,7 @@ void BubblesModule::registerWith(Registry& registry) {
                                       }});
     // depends on: bubbles.cluster (bubbles.set).
     registry.addSystem(Phase::Frame, {"bubbles.track", {}, {"bubbles.set", "bubbles.events"},
-                                      [p](SystemContext& c) { p->track(c.time, p->idScratch()); }});
+                                      [p](SystemContext& c) { p->track(c.time, p->idScratch(), c.dt); }});
     // depends on: bubbles.track (bubbles.set, bubbles.events).
     registry.addSystem(Phase::Frame,
                        {"bubbles.subgrid", {"bubbles.set", "particles.position", "particles.velocity"},

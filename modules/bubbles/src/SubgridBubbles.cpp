@@ -126,7 +126,7 @@ bool SubgridBubbles::wasInDrop(Entity e) const {
     return m.stamp == stamp_ - 1 && m.generation == e.generation;
 }
 
-void SubgridBubbles::detectDrops(JobSystem& jobs, double time, const BubbleClusterer& c,
+void SubgridBubbles::detectDrops(JobSystem& jobs, double time, double dt, const BubbleClusterer& c,
                                  std::span<const Vec3f> positions, std::span<const Entity> ids,
                                  std::vector<BubbleEvent>& events) {
     const CellGrid& grid = c.grid();
@@ -182,8 +182,12 @@ void SubgridBubbles::detectDrops(JobSystem& jobs, double time, const BubbleClust
             // The bubble pinches off at the crater bottom, about a drop diameter below the surface.
             const float surface = c.surfaceHeightAbove(p);
             const float depth = float(diameter);
+            // Contact: when the drop's lowest particle (a frame ago, falling at `speed`)
+            // reached the body's surface under it, inside this frame.
+            const double gap = double(drop.bottom) - double(drop.bodyTop);
+            const double contact = time - dt + std::clamp(gap / speed, 0.0, dt);
             p[up] = surface - depth;
-            spawnForImpact(time, p, speed, diameter, events, depth);
+            spawnForImpact(contact, p, speed, diameter, events, depth);
         }
     }
     // This frame's drops: stats and marks.
@@ -193,6 +197,7 @@ void SubgridBubbles::detectDrops(JobSystem& jobs, double time, const BubbleClust
         for (std::uint32_t i : grid.cellPoints(liquidCells_[k])) {
             if (phases[i] != 0) continue;
             ++drops_[d].count;
+            drops_[d].bottom = std::min(drops_[d].bottom, positions[i][up]);
             for (int a = 0; a < 3; ++a) {
                 sums[6 * d + a] += positions[i][a];
                 if (!velocities.empty()) sums[6 * d + 3 + a] += velocities[i][a];
@@ -203,10 +208,23 @@ void SubgridBubbles::detectDrops(JobSystem& jobs, double time, const BubbleClust
         }
     }
     for (std::size_t d = 0; d < drops_.size(); ++d) {
-        const double inv = drops_[d].count ? 1.0 / drops_[d].count : 0.0;
+        Drop& drop = drops_[d];
+        const double inv = drop.count ? 1.0 / drop.count : 0.0;
         for (int a = 0; a < 3; ++a) {
-            drops_[d].centre[a] = float(sums[6 * d + a] * inv);
-            drops_[d].velocity[a] = float(sums[6 * d + 3 + a] * inv);
+            drop.centre[a] = float(sums[6 * d + a] * inv);
+            drop.velocity[a] = float(sums[6 * d + 3 + a] * inv);
+        }
+        // The body's surface under the drop: down its centre's column from its lowest
+        // particle to the first liquid cell that is not a drop.
+        Vec3f q = drop.centre;
+        q[up] = drop.bottom;
+        Cell3 cc = grid.cellOf(q);
+        drop.bodyTop = -3.4e38f;
+        for (; grid.inside(cc); --cc[up]) {
+            const std::uint32_t cell = grid.cellIndex(cc);
+            if (slot_[cell] == ~0u || dropOf[component_[slot_[cell]]] != ~0u) continue;
+            drop.bodyTop = c.cellLiquidTop(cell);
+            break;
         }
     }
     prevDrops_.swap(drops_);
@@ -257,7 +275,11 @@ void SubgridBubbles::detectSplashes(double time, double dt, const BubbleClustere
         Vec3f p = grid.origin();
         for (int a = 0; a < 3; ++a) p[a] += (float(cc[a]) + 0.5f) * h;
         p[up] = c.cellLiquidTop(cell) - 0.5f * h;
-        spawnSplash(time, p, std::size_t(n), 0.5f * h, events, 0.5f * h);
+        // Entrainment is a Poisson process over the frame: given the count, its bubbles are
+        // born at independent uniform times in (time - dt, time].
+        for (int k = 0; k < n; ++k)
+            spawnSplash(time - dt * std::uniform_real_distribution<double>(0.0, 1.0)(rng_), p, 1, 0.5f * h, events,
+                        0.5f * h);
     }
 }
 
@@ -276,7 +298,13 @@ void SubgridBubbles::advance(double time, double dt, const BubbleClusterer& c, s
         const bool atSurface = n == 0 || !c.inLiquid(p) || depth <= radius_[i];
         if (atSurface || age > config_.maxLifetime) {
             BubbleEvent e;
+            // It reached the surface inside the frame: where its depth, linear in time from
+            // the last frame's, met its radius.
             e.time = time;
+            if (atSurface && depth_[i] > depth) {
+                const double f = (double(depth_[i]) - radius_[i]) / (double(depth_[i]) - depth);
+                e.time = time - dt + dt * std::clamp(f, 0.0, 1.0);
+            }
             e.kind = BubbleEventKind::Popped;
             e.flags = std::uint8_t(kSubgrid | (atSurface ? kAtSurface : 0));
             e.bubbleId = id_[i];
@@ -310,7 +338,7 @@ void SubgridBubbles::update(JobSystem& jobs, double time, double dt, const Bubbl
     advance(time, dt, clusterer, events);  // existing bubbles first: new ones start where they are born
     if (config_.drops || config_.splashes) {
         if (config_.drops) {
-            detectDrops(jobs, time, clusterer, positions, ids, events);
+            detectDrops(jobs, time, dt, clusterer, positions, ids, events);
         } else {
             // components are still needed to tell the body from drops: label without drop tracking
             const CellGrid& grid = clusterer.grid();

@@ -8,8 +8,13 @@
 //              viscous + thermal), or the van den Doel 2005 fit.
 //   glide      van den Doel 2005: dphi/dt = 2 pi f0 (1 + xi d t), xi ~ 0.1;
 //              we hand over glideRate = xi d [1/s] (f(t) = f0 (1 + glideRate t)).
-//   amplitude  grows with radius, A = scale (R / referenceRadius)^exponent,
-//              exponent 1.5 after van den Doel 2005 (A ~ R^(3/2)).
+//   amplitude  grows with radius, A = scale (R / referenceRadius)^exponent.
+//              Exponent 1 by default: a breathing bubble R0 (1 + eps sin w0 t)
+//              radiates p(r) = rho w0^2 R0^3 eps / r (a monopole; Leighton
+//              1994, sec. 3.2), and w0 R0 is nearly constant (Minnaert), so at
+//              a given excitation eps the pressure grows as R0. van den Doel
+//              2005 chose 1.5 by ear. The event's excitation (the bubbles
+//              module) multiplies it.
 //   audible    false outside [minFrequency, maxFrequency] (20 Hz - 20 kHz) or
 //              below minAmplitude: nobody hears it, no voice is spent on it.
 //
@@ -35,7 +40,7 @@ struct AcousticsConfig {
     double glide = 0.1;                // xi of van den Doel 2005 [-]
     double amplitudeScale = 1.0;       // amplitude of a bubble of referenceRadius [-]
     double referenceRadius = 1.0e-3;   // [m]
-    double amplitudeExponent = 1.5;    // A ~ R^exponent
+    double amplitudeExponent = 1.0;    // A ~ R^exponent (monopole at fixed excitation)
     double minFrequency = 20.0;        // [Hz]
     double maxFrequency = 20000.0;     // [Hz]
     double minAmplitude = 1.0e-3;      // below this: culled [-]
@@ -69,7 +74,7 @@ private:
 
 // Reads the scene's `acoustics` section (all optional):
 //   { "kappa": 1.4, "damping": "devin" | "vanDenDoel", "glide": 0.1,
-//     "amplitudeScale": 1, "referenceRadius": 0.001, "amplitudeExponent": 1.5,
+//     "amplitudeScale": 1, "referenceRadius": 0.001, "amplitudeExponent": 1,
 //     "minFrequency": 20, "maxFrequency": 20000, "minAmplitude": 0.001,
 //     "strasberg": false,
 //     "medium": { "density", "viscosity", "surfaceTension", "soundSpeed", "gamma",

@@ -22,16 +22,18 @@ enum BubbleEventFlags : std::uint8_t {
     kSubgrid = 1,    // a sub-grid (unresolved) bubble
     kAtSurface = 2,  // popped at the free surface (otherwise it vanished under water)
     kAudible = 4,    // acoustics says someone hears it (inside 20 Hz-20 kHz, loud enough)
+    kInitial = 8,    // Created: there from the first frame (the scene's initial air), not born
 };
 
 struct BubbleEvent {
-    double time = 0;              // simulation time [s]
+    double time = 0;              // simulation time [s]: when it happened, inside the frame that saw it
     std::uint32_t bubbleId = 0;   // persistent bubble id (sub-grid ids have the top bit set)
     std::uint32_t otherId = 0;    // Merged: the absorbed bubble; Split: the parent; else 0
     BubbleEventKind kind = BubbleEventKind::Created;
     std::uint8_t flags = 0;       // BubbleEventFlags
     std::uint16_t pad = 0;
     float radius = 0;             // [m] (the configured radius rule)
+    float otherRadius = 0;        // [m] Merged: the absorbed bubble's last radius; Split: the parent's
     float depth = 0;              // centre below the free surface [m]
     Vec3f position{};             // [m]
     // Acoustics (filled by fillAcoustics; see minnaert/acoustics/BubbleAcoustics.h):

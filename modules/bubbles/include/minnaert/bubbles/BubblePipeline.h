@@ -43,7 +43,9 @@ public:
     // cluster() gives the clusterer which particles were in a bubble last frame
     // (its hysteresis); without, every component is judged afresh.
     void cluster(JobSystem& jobs, const ClusterInput& input, std::span<const Entity> ids = {});
-    void track(double time, std::span<const Entity> ids);
+    // dt > 0: the frame's length; each resolved event is placed inside the frame
+    // (at a time drawn from its identity), not at its end.
+    void track(double time, std::span<const Entity> ids, double dt = 0);
     void subgrid(JobSystem& jobs, double time, double dt, std::span<const Vec3f> positions,
                  std::span<const Entity> ids);
     void emit();
@@ -67,6 +69,7 @@ public:
     BubbleTracker& tracker() { return tracker_; }
     SubgridBubbles& subgridBubbles() { return subgrid_; }
     const acoustics::BubbleAcoustics& acoustics() const { return acoustics_; }
+    const Excitation& excitation() const { return excitation_; }
     // Scratch for hosts that gather ids from a Table.
     std::vector<Entity>& idScratch() { return ids_; }
 
@@ -76,6 +79,7 @@ private:
     BubbleTracker tracker_;
     SubgridBubbles subgrid_;
     acoustics::BubbleAcoustics acoustics_;
+    Excitation excitation_;
     SpscRing<BubbleEvent> ring_;
     std::vector<BubbleEvent> events_;
     std::size_t emitted_ = 0;  // events_ already emitted this frame

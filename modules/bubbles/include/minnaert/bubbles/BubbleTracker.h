@@ -10,7 +10,8 @@
 //    overlap (ties: the older, lower id): the others MERGED into it;
 //  - a current bubble that receives no id but shares particles with a previous
 //    bubble SPLIT off it and gets a new id;
-//  - a current bubble sharing nothing is CREATED with a new id;
+//  - a current bubble sharing nothing is CREATED with a new id (flag kInitial
+//    on the first update: the scene's initial air, not a birth);
 //  - a previous bubble whose particles are in no current bubble POPPED (at the
 //    surface if its last depth was within popSurfaceDepth (+ its radius), else
 //    it vanished).
@@ -68,6 +69,7 @@ private:
         std::uint32_t id;
         Bubble last;
     };
+    float lastRadius(std::uint32_t id) const;  // of a bubble alive after the last update (0: unknown)
     BubbleEvent makeEvent(double time, BubbleEventKind kind, const Bubble& b, std::uint32_t id,
                           std::uint32_t other) const;
 

@@ -11,7 +11,9 @@
 //                             "irregularMeanCount": 2, "splashSpeed": 0.5, "splashRate": 20000,
 //                             "minRadius": 0.0001, "hinzeRadius": 0.001, "maxRadius": 0.005,
 //                             "smallSlope": 1.5, "largeSlope": 3.333, "maxBubbles": 4096,
-//                             "maxLifetime": 10, "seed": 1 } }
+//                             "maxLifetime": 10, "seed": 1 },
+//                "excitation": { "created": 1, "split": 0.3, "merged": 0.3, "popped": 0.1,
+//                                "submergedOnly": true, "retrigger": 0.25 } }
 //   "acoustics": see minnaert/acoustics/BubbleAcoustics.h
 // Also read from the root (owned by the sph module, same defaults): "spacing"
 // (particle volumes spacing^3, default cell size 2 spacing) and "gravity" (the up axis).
@@ -21,6 +23,7 @@
 #include "minnaert/acoustics/BubbleAcoustics.h"
 #include "minnaert/bubbles/BubbleClusterer.h"
 #include "minnaert/bubbles/BubbleTracker.h"
+#include "minnaert/bubbles/Excitation.h"
 #include "minnaert/bubbles/SubgridBubbles.h"
 
 namespace mn {
@@ -34,6 +37,7 @@ struct BubblesConfig {
     ClusterConfig cluster{};
     TrackerConfig tracker{};
     SubgridConfig subgrid{};
+    ExcitationConfig excitation{};
     acoustics::AcousticsConfig acoustics{};
     std::size_t ringCapacity = 4096;  // events in the lock-free ring to the audio thread
     bool pushInaudible = false;       // also push events acoustics culled

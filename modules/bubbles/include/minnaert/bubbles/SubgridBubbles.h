@@ -25,6 +25,10 @@
 // the surface (depth <= radius, or out of the liquid), or vanish after
 // maxLifetime. They produce Created and Popped events (flag kSubgrid) like
 // resolved bubbles; ids have the top bit set so they never collide.
+// Event times lie inside the frame that found them: an impact's bubbles at the
+// drop's estimated contact time (its lowest particle reaching the body's
+// surface under it at its last speed), a splash's at uniform random times over the frame (a Poisson
+// process), a pop where the bubble's depth, linear over the frame, met its radius.
 //
 // Deterministic: serial passes in ascending cell/particle order with one
 // fixed-seed std::mt19937; the only parallel part (component labels) does not
@@ -116,7 +120,7 @@ public:
 
 private:
     void spawnOne(double time, Vec3f p, float radius, float depth, std::vector<BubbleEvent>& events);
-    void detectDrops(JobSystem& jobs, double time, const BubbleClusterer& c, std::span<const Vec3f> positions,
+    void detectDrops(JobSystem& jobs, double time, double dt, const BubbleClusterer& c, std::span<const Vec3f> positions,
                      std::span<const Entity> ids, std::vector<BubbleEvent>& events);
     void detectSplashes(double time, double dt, const BubbleClusterer& c, std::span<const Vec3f> positions,
                         std::span<const Entity> ids, std::vector<BubbleEvent>& events);
@@ -136,6 +140,8 @@ private:
     struct Drop {
         std::uint32_t count = 0;
         Vec3f centre{}, velocity{};
+        float bottom = 3.4e38f;    // lowest particle [m, up axis]
+        float bodyTop = -3.4e38f;  // the body's surface under it [m, up axis]
     };
     struct Mark {
         std::uint32_t generation = 0, drop = 0, stamp = 0;
