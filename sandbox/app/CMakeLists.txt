@@ -11,6 +11,7 @@ pkg_check_modules(MN_APP_IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(MN_APP_EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(MN_APP_SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 pkg_check_modules(MN_APP_STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(MN_APP_EBUR128 REQUIRED IMPORTED_TARGET libebur128)
 
 add_library(mn_sandbox_core STATIC
   src/AppOptions.cpp
@@ -35,12 +36,13 @@ add_library(mn_sandbox_core STATIC
   src/output/Mp4Encoder.cpp
   src/output/OutputDir.cpp
   src/output/PngWriter.cpp
+  src/output/SoundReport.cpp
   src/output/VtuWriter.cpp
   src/output/WavWriter.cpp)
 target_include_directories(mn_sandbox_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mn_sandbox_core PUBLIC minnaert::engine minnaert::flags
   CLI11::CLI11 SDL2::SDL2 PkgConfig::MN_APP_IMGUI PkgConfig::MN_APP_EPOXY
-  PkgConfig::MN_APP_SNDFILE PkgConfig::MN_APP_STB)
+  PkgConfig::MN_APP_SNDFILE PkgConfig::MN_APP_STB PkgConfig::MN_APP_EBUR128)
 target_compile_definitions(mn_sandbox_core PUBLIC MN_SANDBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 foreach(m sph bubbles acoustics audio surface render)
