@@ -6,6 +6,7 @@ mn_add_test(test_sandbox
     ChildProcess.cpp
     OutputChecks.cpp
     test_outputs.cpp
+    test_sound_report.cpp
     test_scene_loading.cpp
     test_runs.cpp
     test_graph_doc.cpp
