@@ -262,6 +262,27 @@ TEST_CASE("audio.limiter: transparent below the threshold, bounded above") {
     CHECK(lim.softClip(std::nanf("")) == 0.0f);
 }
 
+TEST_CASE("audio.limiter: counts the frames it changed, none below the threshold") {
+    LimiterConfig lc;
+    Limiter lim(lc, 48000);
+    std::vector<float> s(2 * 1000);
+    for (std::size_t i = 0; i < s.size(); ++i) s[i] = 0.4f * std::sin(0.05f * float(i));
+    lim.process(s.data(), 1000);
+    CHECK(lim.limitedFrames() == 0);
+    // Into the knee only (0.7 > threshold 0.5, below the ceiling: the gain stays 1).
+    std::vector<float> knee(2 * 100, 0.0f);
+    for (int i = 0; i < 10; ++i) knee[std::size_t(2 * i)] = 0.7f;
+    lim.process(knee.data(), 100);
+    CHECK(lim.gain() == 1.0f);
+    CHECK(lim.limitedFrames() == 10);
+    // Disabled: only hard-clipped (or non-finite) frames count.
+    lc.enabled = false;
+    Limiter off(lc, 48000);
+    std::vector<float> hard = {0.9f, -0.9f, 1.5f, 0.0f, 0.2f, -3.0f, std::nanf(""), 0.0f, 0.99f, 0.99f};
+    off.process(hard.data(), 5);
+    CHECK(off.limitedFrames() == 3);
+}
+
 TEST_CASE("audio.mixer: a source on the left is louder on the left; inverse-distance gain") {
     const AudioConfig c = testConfig();
     auto render = [&](Vec3f p) { return renderOne(tone(0.0, 700.0f, 0.0f, 0.2f, p), 0.2); };

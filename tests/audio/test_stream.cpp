@@ -151,3 +151,21 @@ TEST_CASE("audio.ring: SpscRing<VoiceEvent> loses nothing and keeps order across
     CHECK(expected == kEvents);
     CHECK(ring.empty());
 }
+
+TEST_CASE("audio.stream: a loud bus engages the limiter and the stats count it, a quiet one does not") {
+    AudioConfig c = testConfig();
+    auto count = [&](float amplitude) {
+        AudioStream stream(c, std::make_shared<WaveBank>());
+        stream.simClock().anchor(0);
+        for (int i = 0; i < 8; ++i) stream.push(tone(0.0, 300.0f + 110.0f * float(i), 5.0f, amplitude, {0, 0, -1}));
+        std::vector<float> out(2 * std::size_t(c.bufferFrames));
+        for (int b = 0; b < 40; ++b) stream.render(out.data(), c.bufferFrames);
+        const StreamStats st = stream.stats();
+        CHECK(st.mixer.limitedFrames == stream.mixer().limiter().limitedFrames());
+        return st.mixer.limitedFrames;
+    };
+    CHECK(count(0.02f) == 0);               // peak below 0.12: transparent
+    const std::uint64_t loud = count(0.5f);  // peak near 2.8: the gain rides
+    CHECK(loud > 5000);
+    CHECK(loud <= 40u * std::uint64_t(c.bufferFrames));
+}

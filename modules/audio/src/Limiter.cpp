@@ -19,23 +19,41 @@ float Limiter::softClip(float x) const {
 }
 
 void Limiter::process(float* s, int frames) {
+    std::uint64_t changed = 0;
     if (!config_.enabled) {
         // Still never exceed full scale: hard clip as the last resort.
-        for (int i = 0; i < 2 * frames; ++i) s[i] = std::isfinite(s[i]) ? std::clamp(s[i], -1.0f, 1.0f) : 0.0f;
+        for (int i = 0; i < frames; ++i) {
+            bool clipped = false;
+            for (int ch = 0; ch < 2; ++ch) {
+                float& x = s[2 * i + ch];
+                const float y = std::isfinite(x) ? std::clamp(x, -1.0f, 1.0f) : 0.0f;
+                clipped |= !(y == x);  // NaN compares unequal: counted
+                x = y;
+            }
+            changed += clipped ? 1 : 0;
+        }
+        limitedFrames_ += changed;
         return;
     }
-    const float c = config_.ceiling;
+    const float c = config_.ceiling, t = config_.threshold;
     for (int i = 0; i < frames; ++i) {
-        if (!std::isfinite(s[2 * i])) s[2 * i] = 0.0f;
-        if (!std::isfinite(s[2 * i + 1])) s[2 * i + 1] = 0.0f;
-        const float peak = std::max(std::abs(s[2 * i]), std::abs(s[2 * i + 1]));
+        float l = s[2 * i], r = s[2 * i + 1];
+        const bool bad = !std::isfinite(l) || !std::isfinite(r);
+        if (!std::isfinite(l)) l = 0.0f;
+        if (!std::isfinite(r)) r = 0.0f;
+        const float peak = std::max(std::abs(l), std::abs(r));
         const float coef = peak > level_ ? attackCoef_ : releaseCoef_;
         level_ = peak + coef * (level_ - peak);
         if (level_ < 1e-20f) level_ = 0.0f;  // no denormals after a long silence
         gain_ = level_ > c ? c / level_ : 1.0f;
-        s[2 * i] = softClip(s[2 * i] * gain_);
-        s[2 * i + 1] = softClip(s[2 * i + 1] * gain_);
+        l *= gain_;
+        r *= gain_;
+        // Changed: the gain rides, or a sample is in the knee (softClip's own test).
+        changed += (bad || gain_ < 1.0f || std::max(std::abs(l), std::abs(r)) > t) ? 1 : 0;
+        s[2 * i] = softClip(l);
+        s[2 * i + 1] = softClip(r);
     }
+    limitedFrames_ += changed;
 }
 
 }  // namespace mn::audio

@@ -502,6 +502,7 @@ void Mixer::render(float* out, int frames, const Listener& listener) {
         stats_.active = std::uint32_t(count_);
         stats_.peakActive = std::max(stats_.peakActive, stats_.active);
         limiter_.process(bus, n);
+        stats_.limitedFrames = limiter_.limitedFrames();
         std::memcpy(out + 2 * done, bus, sizeof(float) * std::size_t(2 * n));
         position_ += n;
         done += n;

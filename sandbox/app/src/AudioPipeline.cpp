@@ -175,4 +175,11 @@ std::uint64_t AudioPipeline::voicesStarted() const {
     return 0;
 }
 
+std::uint64_t AudioPipeline::limitedFrames() const {
+#if MN_HAVE_AUDIO
+    if (impl_->stream) return impl_->stream->stats().mixer.limitedFrames;
+#endif
+    return 0;
+}
+
 }  // namespace mn::app

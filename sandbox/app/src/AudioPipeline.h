@@ -47,6 +47,8 @@ public:
     std::uint64_t voicesRequested() const { return requested_; }
     std::size_t activeVoices() const;
     std::uint64_t voicesStarted() const;
+    // Output frames the mixer's limiter changed (MixerStats::limitedFrames; 0 without the mixer).
+    std::uint64_t limitedFrames() const;
 
     struct Impl;
 

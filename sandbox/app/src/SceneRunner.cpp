@@ -179,7 +179,8 @@ nlohmann::json SceneRunner::statsJson() const {
                      {"subgridBubbles", subgridBubbleCount()},
                      {"bubbleEvents", totalEvents_},
                      {"voicesRequested", audio_->voicesRequested()},
-                     {"voicesStarted", audio_->voicesStarted()}};
+                     {"voicesStarted", audio_->voicesStarted()},
+                     {"limitedFrames", audio_->limitedFrames()}};
     if (bubbles_) j["bubbleEventsByKind"] = bubbles_->eventCounts();
 #if MN_HAVE_SPH
     const sph::Diagnostics& d = sim_->diagnostics();

@@ -5,7 +5,12 @@
 //     configurable release; above the ceiling the gain is ceiling / level;
 //  2. a soft clipper with slope 1 below the threshold T and a tanh knee above,
 //     y = sign(x) (T + (C - T) tanh((|x| - T) / (C - T))), so |y| <= C < 1 always.
+// It counts the frames it changed (limitedFrames): the gain rode below 1, a
+// sample went into the knee (|x| > T after the gain), a sample was not finite,
+// or, with the limiter disabled, a sample was hard-clipped to [-1, 1].
 // Real-time safe (no allocation), one instance per bus, audio thread only.
+#include <cstdint>
+
 #include "minnaert/audio/AudioConfig.h"
 
 namespace mn::audio {
@@ -17,11 +22,14 @@ public:
     void process(float* stereo, int frames);
     float gain() const { return gain_; }
     float softClip(float x) const;
+    // Frames process() changed since construction (see above).
+    std::uint64_t limitedFrames() const { return limitedFrames_; }
 
 private:
     LimiterConfig config_;
     float attackCoef_ = 0, releaseCoef_ = 0;
     float level_ = 0, gain_ = 1;
+    std::uint64_t limitedFrames_ = 0;
 };
 
 }  // namespace mn::audio

@@ -49,6 +49,7 @@ struct MixerStats {
     std::uint64_t late = 0;         // events whose start sample had passed (started at the block start)
     std::uint64_t pendingFull = 0;  // events dropped because the pending queue was full
     std::uint64_t hardCuts = 0;     // fading voices cut short (every fade slot busy)
+    std::uint64_t limitedFrames = 0;  // output frames the limiter changed (Limiter::limitedFrames)
     std::uint32_t active = 0;       // voices sounding now, fading ones included
     std::uint32_t peakActive = 0;
 };
