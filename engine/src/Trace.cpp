@@ -12,7 +12,8 @@ struct Trace::Lane {
     std::unique_ptr<Event[]> events;
     std::atomic<std::size_t> count{0};  // written by the owner thread only
     std::atomic<std::uint64_t> dropped{0};
-    std::string threadName;
+    std::string threadName;                       // setThreadName (owner thread)
+    std::atomic<const char*> staticName{nullptr};  // setThreadNameStatic; wins over threadName
     std::uint64_t threadId = 0;
 };
 
@@ -58,7 +59,6 @@ Trace::Lane* Trace::laneForThisThread() {
     }
     Lane* lane = &lanes_[index];
     lane->threadId = std::hash<std::thread::id>{}(std::this_thread::get_id()) & 0xffffff;
-    if (lane->threadName.empty()) lane->threadName = "thread " + std::to_string(index);
     const int slot = tCache.next;
     tCache.next = (tCache.next + 1) % ThreadLaneCache::kSlots;
     tCache.traceId[slot] = id_;
@@ -99,7 +99,14 @@ void Trace::frameMarker(std::uint64_t frame) {
 }
 
 void Trace::setThreadName(const std::string& name) {
-    if (Lane* lane = laneForThisThread()) lane->threadName = name;
+    if (Lane* lane = laneForThisThread()) {
+        lane->threadName = name;
+        lane->staticName.store(nullptr, std::memory_order_relaxed);
+    }
+}
+
+void Trace::setThreadNameStatic(const char* name) {
+    if (Lane* lane = laneForThisThread()) lane->staticName.store(name, std::memory_order_relaxed);
 }
 
 std::uint64_t Trace::droppedEvents() const {
@@ -141,9 +148,13 @@ void Trace::writeChromeJson(std::ostream& out) const {
     out.precision(3);
     for (std::size_t l = 0; l < laneCount(); ++l) {
         const Lane& lane = lanes_[l];
+        const char* fixed = lane.staticName.load(std::memory_order_relaxed);
+        const std::string name = fixed                     ? std::string(fixed)
+                                 : !lane.threadName.empty() ? lane.threadName
+                                                            : "thread " + std::to_string(l);
         sep();
         out << "{\"ph\":\"M\",\"name\":\"thread_name\",\"pid\":1,\"tid\":" << l
-            << ",\"args\":{\"name\":" << nlohmann::json(lane.threadName).dump() << "}}";
+            << ",\"args\":{\"name\":" << nlohmann::json(name).dump() << "}}";
         const std::size_t n = lane.count.load(std::memory_order_acquire);
         for (std::size_t i = 0; i < n; ++i) {
             const Event& e = lane.events[i];

@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <map>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -59,4 +60,45 @@ TEST_CASE("trace: threads record at once into their own lanes, with names, nothi
 #endif
     CHECK(names.count("worker 3") == 1);
     CHECK(trace.laneCount() == kThreads);
+}
+
+TEST_CASE("trace: a lane named from a string literal, without copying; unnamed lanes get their index") {
+    Trace::Config cfg;
+    cfg.eventsPerThread = 64;
+    cfg.maxThreads = 4;
+    Trace trace(cfg);
+    std::thread audio([&trace] {
+        for (int i = 0; i < 3; ++i) {
+            trace.setThreadNameStatic("audio");  // every callback: cheap, no allocation
+            MN_TRACE_ZONE(&trace, "audio.callback");
+        }
+    });
+    audio.join();
+    std::thread plain([&trace] { MN_TRACE_ZONE(&trace, "work"); });
+    plain.join();
+    std::thread renamed([&trace] {
+        trace.setThreadNameStatic("first");
+        trace.setThreadName("second");  // the name set last wins
+        MN_TRACE_ZONE(&trace, "work");
+    });
+    renamed.join();
+    std::ostringstream out;
+    trace.writeChromeJson(out);
+    const auto j = nlohmann::json::parse(out.str());
+    std::map<int, std::string> lanes;
+    std::map<int, int> zones;
+    for (const auto& e : j["traceEvents"]) {
+        if (e["ph"] == "M") {
+            CHECK(e["name"] == "thread_name");
+            lanes[e["tid"].get<int>()] = e["args"]["name"].get<std::string>();
+        }
+        if (e["ph"] == "X") ++zones[e["tid"].get<int>()];
+    }
+    REQUIRE(lanes.size() == 3);
+    CHECK(lanes[0] == "audio");
+    CHECK(lanes[1] == "thread 1");
+    CHECK(lanes[2] == "second");
+#if MN_TRACE_ENABLED
+    CHECK(zones[0] == 3);
+#endif
 }

@@ -7,7 +7,10 @@
 // recording is a few stores and one relaxed atomic. A full lane drops events and
 // counts them; nothing ever allocates or blocks while recording. Output is Chrome
 // Trace Event JSON ("X" complete events, "i" frame markers, "M" thread names),
-// which the Perfetto UI and chrome://tracing open.
+// which the Perfetto UI and chrome://tracing open. A lane's name is the one set
+// last (setThreadName copies it, setThreadNameStatic keeps a pointer), else
+// "thread <lane index>" at write time, so claiming a lane never allocates and a
+// real-time thread (the audio callback) can record and name its lane.
 //
 // Rejected: one global mutex-protected vector (serialises workers), TLS buffers
 // owned by the thread (two engines in one process would share them).
@@ -55,6 +58,10 @@ public:
     void frameMarker(std::uint64_t frame);
     // Names the calling thread's lane (copied; call once per thread, not hot).
     void setThreadName(const std::string& name);
+    // Names the calling thread's lane without copying or allocating: name must
+    // outlive the trace (a string literal). Real-time safe; cheap enough to call
+    // on every callback.
+    void setThreadNameStatic(const char* name);
 
     std::uint64_t droppedEvents() const;
     std::size_t recordedEvents() const;
