@@ -16,6 +16,7 @@
 #include "minnaert/audio/Realtime.h"
 #include "minnaert/audio/SdlOutput.h"
 #include "minnaert/audio/WavRecorder.h"
+#include "minnaert/engine/Trace.h"
 
 using namespace mn;
 using namespace mn::audio;
@@ -88,12 +89,23 @@ TEST_CASE("audio.realtime: the counters themselves see allocations and locks ins
     CHECK_FALSE(inRealtimeCallback());
 }
 
-TEST_CASE("audio.realtime: render never allocates or locks, with events, steals, listener moves and recording") {
+namespace {
+Trace::Config smallTrace() {
+    Trace::Config t;
+    t.maxThreads = 4;
+    t.eventsPerThread = 1 << 12;
+    return t;
+}
+}  // namespace
+
+TEST_CASE("audio.realtime: render never allocates or locks, with events, steals, listener moves, recording and a trace") {
     AudioConfig c = testConfig();
     c.voices = 48;
     AudioStream stream(c, WaveBank::makeDefault(c));
     WavRecorder rec("out/test_audio/realtime_rec.wav", c.sampleRate, 2, 4.0);
     stream.setRecorder(&rec);
+    Trace trace(smallTrace());  // the callback claims, names and fills its lane inside the counted scope
+    stream.setTrace(&trace);
     std::mt19937 rng(11);
     std::uniform_real_distribution<float> u(0, 1);
     std::vector<float> out(2 * std::size_t(c.bufferFrames));
@@ -122,12 +134,17 @@ TEST_CASE("audio.realtime: render never allocates or locks, with events, steals,
     CHECK(s.callbacks == 600);
     CHECK(s.callbackMeanSeconds > 0);
     CHECK(s.callbackMaxSeconds >= s.callbackMeanSeconds);
+#if MN_TRACE_ENABLED
+    CHECK(trace.recordedEvents() == 3 * 600);  // audio.callback, audio.events, audio.mix
+#endif
 }
 
-TEST_CASE("audio.realtime: the SDL callback (dummy driver) never allocates or locks inside render") {
+TEST_CASE("audio.realtime: the SDL callback (dummy driver) never allocates or locks inside render, traced") {
     setenv("SDL_AUDIODRIVER", "dummy", 1);
     AudioConfig c = testConfig();
     AudioStream stream(c, std::make_shared<WaveBank>());
+    Trace trace(smallTrace());
+    stream.setTrace(&trace);
     SdlOutput out(stream);
     const auto allocBefore = gCallbackAllocations.load();
     const auto locksBefore = gCallbackLocks.load();
@@ -142,6 +159,9 @@ TEST_CASE("audio.realtime: the SDL callback (dummy driver) never allocates or lo
     CHECK(stream.stats().callbacks >= 20);
     CHECK(gCallbackAllocations.load() == allocBefore);
     CHECK(gCallbackLocks.load() == locksBefore);
+#if MN_TRACE_ENABLED
+    CHECK(trace.recordedEvents() >= 3 * 20);
+#endif
 }
 
 #endif  // not sanitized

@@ -2,10 +2,15 @@
 #include <doctest/doctest.h>
 
 #include <atomic>
+#include <map>
+#include <sstream>
 #include <thread>
+
+#include <nlohmann/json.hpp>
 
 #include "AudioTestUtil.h"
 #include "minnaert/audio/AudioStream.h"
+#include "minnaert/engine/Trace.h"
 
 using namespace mn;
 using namespace mn::audio;
@@ -168,4 +173,51 @@ TEST_CASE("audio.stream: a loud bus engages the limiter and the stats count it, 
     const std::uint64_t loud = count(0.5f);  // peak near 2.8: the gain rides
     CHECK(loud > 5000);
     CHECK(loud <= 40u * std::uint64_t(c.bufferFrames));
+}
+
+TEST_CASE("audio.stream: rendered on its own thread with a trace, the lane is \"audio\" with the callback's zones") {
+    AudioConfig c = testConfig();
+    AudioStream stream(c, std::make_shared<WaveBank>());
+    Trace::Config tc;
+    tc.maxThreads = 4;
+    tc.eventsPerThread = 1024;
+    Trace trace(tc);
+    stream.setTrace(&trace);
+    { MN_TRACE_ZONE(&trace, "main"); }  // another lane first: the audio lane is not lane 0
+    stream.push(tone(0.0, 500.0f, 10.0f, 0.2f));
+    std::thread audio([&] {
+        std::vector<float> out(2 * std::size_t(c.bufferFrames));
+        for (int b = 0; b < 10; ++b) stream.render(out.data(), c.bufferFrames);
+    });
+    audio.join();
+    std::ostringstream json;
+    trace.writeChromeJson(json);
+    const auto j = nlohmann::json::parse(json.str());
+    std::map<int, std::string> lanes;
+    std::map<std::string, std::vector<std::pair<double, double>>> zones;  // name -> (ts, end) on the audio lane
+    int audioTid = -1;
+    for (const auto& e : j["traceEvents"])
+        if (e["ph"] == "M" && e["name"] == "thread_name") lanes[e["tid"].get<int>()] = e["args"]["name"];
+    for (const auto& [tid, name] : lanes)
+        if (name == "audio") audioTid = tid;
+    REQUIRE(audioTid == 1);
+    CHECK(lanes[0] == "thread 0");
+#if MN_TRACE_ENABLED
+    for (const auto& e : j["traceEvents"])
+        if (e["ph"] == "X" && e["tid"].get<int>() == audioTid) {
+            const double ts = e["ts"], dur = e["dur"];
+            zones[e["name"].get<std::string>()].emplace_back(ts, ts + dur);
+        }
+    REQUIRE(zones["audio.callback"].size() == 10);
+    REQUIRE(zones["audio.events"].size() == 10);
+    REQUIRE(zones["audio.mix"].size() == 10);
+    for (int i = 0; i < 10; ++i) {  // the phases nest inside their callback (to the microsecond printed)
+        const auto cb = zones["audio.callback"][std::size_t(i)];
+        for (const char* phase : {"audio.events", "audio.mix"}) {
+            const auto z = zones[phase][std::size_t(i)];
+            CHECK(z.first >= cb.first - 0.002);
+            CHECK(z.second <= cb.second + 0.002);
+        }
+    }
+#endif
 }

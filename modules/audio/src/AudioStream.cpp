@@ -6,6 +6,7 @@
 
 #include "minnaert/audio/Realtime.h"
 #include "minnaert/audio/WavRecorder.h"
+#include "minnaert/engine/Trace.h"
 
 namespace mn::audio {
 
@@ -65,6 +66,9 @@ bool AudioStream::popListener(Listener& out) {
 
 void AudioStream::render(float* out, int frames) {
     RealtimeScope realtime;
+    Trace* trace = trace_ && trace_->enabled() ? trace_ : nullptr;
+    if (trace) trace->setThreadNameStatic(kAudioTraceLane);
+    MN_TRACE_ZONE(trace, "audio.callback");
     const std::int64_t t0 = clock_();
     const double sr = config_.sampleRate;
     const double period = frames / sr;
@@ -72,24 +76,29 @@ void AudioStream::render(float* out, int frames) {
         underruns_.fetch_add(1, std::memory_order_relaxed);
     lastStartNs_ = t0;
 
-    popListener(listener_);
-    // Events: place each at its sample after the fixed latency; leave the rest in
-    // the ring when the pending queue is nearly full (never block, never drop here).
     const std::int64_t blockStart = mixer_.position();
-    const std::size_t room = std::min(scratchSize_, std::size_t(config_.pendingCapacity) - mixer_.pending());
-    const std::size_t n = events_.pop(std::span<VoiceEvent>(scratch_.get(), room));
-    const double latencyNs = config_.latency * 1e9;
-    for (std::size_t i = 0; i < n; ++i) {
-        const VoiceEvent& e = scratch_[i];
-        // Where push + latency falls on this block's clock (for the jitter correction).
-        const double ideal = e.pushTimeNs != 0
-                                 ? double(blockStart) + (double(e.pushTimeNs - t0) + latencyNs) * sr * 1e-9
-                                 : std::nan("");
-        mixer_.schedule(e, simClock_.place(e.time, blockStart, ideal));
+    {
+        MN_TRACE_ZONE(trace, "audio.events");
+        popListener(listener_);
+        // Events: place each at its sample after the fixed latency; leave the rest in
+        // the ring when the pending queue is nearly full (never block, never drop here).
+        const std::size_t room = std::min(scratchSize_, std::size_t(config_.pendingCapacity) - mixer_.pending());
+        const std::size_t n = events_.pop(std::span<VoiceEvent>(scratch_.get(), room));
+        const double latencyNs = config_.latency * 1e9;
+        for (std::size_t i = 0; i < n; ++i) {
+            const VoiceEvent& e = scratch_[i];
+            // Where push + latency falls on this block's clock (for the jitter correction).
+            const double ideal = e.pushTimeNs != 0
+                                     ? double(blockStart) + (double(e.pushTimeNs - t0) + latencyNs) * sr * 1e-9
+                                     : std::nan("");
+            mixer_.schedule(e, simClock_.place(e.time, blockStart, ideal));
+        }
+        simClock_.endBlock(blockStart);
     }
-    simClock_.endBlock(blockStart);
-
-    mixer_.render(out, frames, listener_);
+    {
+        MN_TRACE_ZONE(trace, "audio.mix");
+        mixer_.render(out, frames, listener_);
+    }
 
     // Latency: push -> the wall time of the voice's first sample in this buffer.
     for (const VoiceStart& s : mixer_.startsInLastRender()) {

@@ -10,6 +10,10 @@
 // The simulation never waits: a full ring drops the event and counts it.
 // render() follows the real-time rules: no locks, no allocation, no I/O, a
 // bounded amount of work per event (tests prove the first two).
+// With a Trace set, render() names its thread's lane "audio" (kAudioTraceLane)
+// and records a zone "audio.callback" around each call, with "audio.events"
+// (listener, ring -> SimClock -> pending queue) and "audio.mix" (the Mixer)
+// inside it; recording a zone is a few stores into a preallocated lane.
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -22,9 +26,16 @@
 #include "minnaert/audio/VoiceEvent.h"
 #include "minnaert/engine/Ring.h"
 
+namespace mn {
+class Trace;
+}
+
 namespace mn::audio {
 
 class WavRecorder;
+
+// The trace lane of whichever thread consumes a stream (callback, offline renderer).
+inline constexpr const char* kAudioTraceLane = "audio";
 
 struct StreamStats {
     std::uint64_t callbacks = 0;
@@ -70,6 +81,9 @@ public:
     // Set before the output starts (not thread safe against render()).
     void setRecorder(WavRecorder* recorder) { recorder_ = recorder; }
     void setClock(Clock clock) { clock_ = clock; }
+    // The consumer's trace zones go here (nullptr: none); the OpenAL output records into it too.
+    void setTrace(Trace* trace) { trace_ = trace; }
+    Trace* trace() const { return trace_; }
     // Audio thread / before start only.
     Mixer& mixer() { return mixer_; }
     SimClock& simClock() { return simClock_; }
@@ -83,6 +97,7 @@ private:
     SimClock simClock_;
     LatencyHistogram latency_;
     WavRecorder* recorder_ = nullptr;
+    Trace* trace_ = nullptr;
     Clock clock_ = &AudioStream::steadyNow;
     Listener listener_{};
     std::unique_ptr<VoiceEvent[]> scratch_;
