@@ -231,3 +231,37 @@ TEST_CASE("audio.openal: loopback played live through an SDL device (dummy drive
     out->stop();
     CHECK(al->stats().started == 10);
 }
+
+TEST_CASE("audio.openal: loopback with an anchored clock starts each voice on its event's sample, HRTF or not") {
+    for (bool hrtf : {false, true}) {
+        AudioConfig c = testConfig();
+        c.hrtf = hrtf;
+        AudioStream stream(c, std::make_shared<WaveBank>());
+        OpenAlOutput al(stream, true);
+        al.simClock().anchor(0);
+        // Off the 64-frame grid, and two starts 33 frames apart: the chunk that begins on the
+        // first start is split again at the second. (A sine starts at phase 0, so a voice's
+        // first sample is 0 and its first non-zero sample the one after.)
+        const std::int64_t s0 = 4837, s1 = 4870;
+        stream.push(tone(double(s0) / c.sampleRate, 3000.0f, 20.0f, 0.3f, {-1, 0, 0}));
+        std::vector<float> out(2 * 9600);
+        al.renderLoopback(out.data(), 4860);  // the second event arrives after the first voice started
+        stream.push(tone(double(s1) / c.sampleRate, 2000.0f, 20.0f, 0.3f, {1, 0, 0}));
+        al.renderLoopback(out.data() + 2 * 4860, 9600 - 4860);
+        auto firstNonZero = [&](int ch) {
+            for (std::size_t i = 0; 2 * i < out.size(); ++i)
+                if (out[2 * i + std::size_t(ch)] != 0.0f) return std::int64_t(i);
+            return std::int64_t(-1);
+        };
+        CAPTURE(hrtf);
+        const std::int64_t left = firstNonZero(0);
+        CHECK(left >= s0);
+        CHECK(left <= s0 + 1);
+        if (!hrtf) {  // plain panning: the left source leaves the right channel silent
+            const std::int64_t right = firstNonZero(1);
+            CHECK(right >= s1);
+            CHECK(right <= s1 + 1);
+        }
+        CHECK(al.stats().started == 2);
+    }
+}

@@ -17,13 +17,14 @@
 #include "minnaert/audio/AudioStream.h"
 #include "minnaert/audio/SimClock.h"
 #include "minnaert/audio/WaveBank.h"
+#include "minnaert/engine/Trace.h"
 
 namespace mn::audio {
 
 namespace {
 constexpr int kToneCycle = 256;      // samples per cycle of the AL tone buffer
 constexpr int kToneRate = 192000;    // its sample rate: natural pitch 750 Hz, so AL_PITCH stays in [0.13, 32]
-constexpr int kChunk = 64;           // loopback frames between updates
+constexpr int kChunk = 64;           // loopback frames between updates (at most)
 
 struct AlVoice {
     ALuint source = 0;
@@ -221,9 +222,8 @@ struct OpenAlOutput::Impl {
         started.fetch_add(1, std::memory_order_relaxed);
     }
 
-    // Pops events, starts due ones, updates envelopes for the chunk starting at `now`.
-    void update(int frames) {
-        const AudioConfig& c = stream.config();
+    // The listener, and events from the stream's ring placed on the output's samples.
+    void poll() {
         if (stream.popListener(listener)) {
             const Listener& l = listener;
             alListener3f(AL_POSITION, l.position.x, l.position.y, l.position.z);
@@ -236,6 +236,18 @@ struct OpenAlOutput::Impl {
             for (std::size_t i = 0; i < n; ++i) pending.push_back({clock.place(scratch[i].time, now), scratch[i]});
             if (n < scratch.size() || room == 0) break;
         }
+    }
+
+    // Frames to render from `now` before the next pending start (at most `frames`).
+    int untilNextStart(int frames) const {
+        for (const PendingStart& p : pending)
+            if (p.start > now && p.start < now + frames) frames = int(p.start - now);
+        return frames;
+    }
+
+    // Starts due voices and updates envelopes for the chunk [now, now + frames).
+    void update(int frames) {
+        const AudioConfig& c = stream.config();
         const std::int64_t end = now + frames;
         for (std::size_t i = 0; i < pending.size();) {
             if (pending[i].start < end) {
@@ -315,10 +327,16 @@ void OpenAlOutput::start() {
         const double sr = m.stream.config().sampleRate;
         alcMakeContextCurrent(m.context);
         while (m.running.load(std::memory_order_acquire)) {
-            const auto elapsed = double(AudioStream::steadyNow() - m.startNs) * 1e-9;
-            const std::int64_t target = std::llround(elapsed * sr);
-            m.update(int(std::max<std::int64_t>(0, target - m.now)));
-            m.now = target;
+            Trace* trace = m.stream.trace() && m.stream.trace()->enabled() ? m.stream.trace() : nullptr;
+            if (trace) trace->setThreadNameStatic(kAudioTraceLane);
+            {
+                MN_TRACE_ZONE(trace, "audio.update");
+                const auto elapsed = double(AudioStream::steadyNow() - m.startNs) * 1e-9;
+                const std::int64_t target = std::llround(elapsed * sr);
+                m.poll();
+                m.update(int(std::max<std::int64_t>(0, target - m.now)));
+                m.now = target;
+            }
             std::this_thread::sleep_for(std::chrono::microseconds(2500));
         }
     });
@@ -332,15 +350,23 @@ void OpenAlOutput::stop() {
 void OpenAlOutput::renderLoopback(float* stereo, int frames) {
     Impl& m = *impl_;
     if (!m.loopback) throw std::logic_error("OpenAlOutput::renderLoopback: not a loopback output");
+    Trace* trace = m.stream.trace() && m.stream.trace()->enabled() ? m.stream.trace() : nullptr;
+    if (trace) trace->setThreadNameStatic(kAudioTraceLane);
+    MN_TRACE_ZONE(trace, "audio.callback");
     alcMakeContextCurrent(m.context);
     for (int done = 0; done < frames;) {
-        const int n = std::min(kChunk, frames - done);
+        m.poll();
+        // A chunk ends before a pending voice's start sample; the next chunk begins on it,
+        // and update() plays the voice before alcRenderSamplesSOFT renders that chunk.
+        const int n = m.untilNextStart(std::min(kChunk, frames - done));
         m.update(n);
         m.renderSamples(m.device, stereo + 2 * done, n);
         m.now += n;
         done += n;
     }
 }
+
+SimClock& OpenAlOutput::simClock() { return impl_->clock; }
 
 OpenAlStats OpenAlOutput::stats() const {
     OpenAlStats s = impl_->st;

@@ -10,7 +10,14 @@
 //  - loopback (ALC_SOFT_loopback): no OpenAL device; renderLoopback() pulls
 //    mixed stereo float samples (a test, a file), or start() plays it live
 //    through an SDL device whose callback calls renderLoopback(). It
-//    renders in 64-frame chunks, so events start on a 64-frame grid (1.3 ms).
+//    renders in chunks of at most 64 frames (the gain and pitch updates) and
+//    ends a chunk early where a pending event starts, so a voice starts on
+//    its own sample (alcRenderSamplesSOFT takes any frame count).
+//    Offline (the sandbox's headless WAV) the caller anchors simClock() at 0:
+//    sample n is simulation time n / sampleRate, as in the mixer path.
+// With a Trace on the stream, the consumer thread names its lane "audio" and
+// records "audio.callback" per renderLoopback() call (device mode: "audio.update"
+// per update).
 // The AL calls lock inside OpenAL Soft, so this output is not bound by the
 // mixer's real-time rules; the SDL/WAV mixer path is. Events come from the
 // AudioStream's ring (popEvents); the stream's own mixer is then unused.
@@ -19,6 +26,7 @@
 #include <string>
 
 #include "minnaert/audio/AudioOutput.h"
+#include "minnaert/audio/SimClock.h"
 
 namespace mn::audio {
 
@@ -43,6 +51,9 @@ public:
     // Loopback mode: renders frames of interleaved stereo float (the consumer thread).
     void renderLoopback(float* stereo, int frames);
     OpenAlStats stats() const;
+    // Sim time -> output sample of this output (it has its own, on its 64-frame chunks).
+    // Before start() / on the consumer thread only; offline: simClock().anchor(0).
+    SimClock& simClock();
 
 private:
     struct Impl;
