@@ -131,6 +131,7 @@ struct OpenAlOutput::Impl {
         }
         if (c.hrtf && !st.hrtf) fail("HRTF was requested but OpenAL Soft could not enable it (needs stereo output and an HRTF data set)");
         alDistanceModel(AL_INVERSE_DISTANCE_CLAMPED);
+        alListenerf(AL_GAIN, c.masterGain);  // as the mixer scales its bus
 
         // Buffers: the tone as a looped cycle, pops as one-shots (16-bit).
         const WaveBank& bank = *stream.bank();
