@@ -1,5 +1,6 @@
 #include "AudioPipeline.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -7,10 +8,25 @@
 #include <minnaert/engine/Config.h>
 
 #include "Scene.h"
+#include "output/OutputError.h"
 
 #if MN_HAVE_AUDIO
+#include <atomic>
+#include <condition_variable>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <utility>
+
+#if defined(__linux__)
+#include <pthread.h>
+#endif
+
 #include <minnaert/audio/AudioOutput.h>
 #include <minnaert/audio/AudioStream.h>
+#include <minnaert/audio/Limiter.h>
+#include <minnaert/audio/OpenAlOutput.h>
 #include <minnaert/audio/SdlOutput.h>
 #include <minnaert/audio/WaveBank.h>
 #endif
@@ -18,19 +34,95 @@
 namespace mn::app {
 
 #if MN_HAVE_AUDIO
+namespace {
+
+// The offline audio thread: the stream's consumer, as a device callback is live, but
+// paced by render(), which hands it a buffer and waits until it is filled. It renders
+// in calls of at most `piece` frames.
+class OfflineRenderer {
+public:
+    using Render = std::function<void(float* stereo, int frames)>;
+    OfflineRenderer(Render render, int piece)
+        : render_(std::move(render)), piece_(std::max(1, piece)), thread_([this] { run(); }) {}
+    ~OfflineRenderer() {
+        {
+            std::lock_guard lock(mutex_);
+            quit_ = true;
+        }
+        wake_.notify_all();
+        thread_.join();
+    }
+    OfflineRenderer(const OfflineRenderer&) = delete;
+    OfflineRenderer& operator=(const OfflineRenderer&) = delete;
+
+    // Caller's thread: fills out[0, 2 frames) and returns (rethrows what the render threw).
+    void render(float* out, int frames) {
+        std::unique_lock lock(mutex_);
+        out_ = out;
+        frames_ = frames;
+        busy_ = true;
+        wake_.notify_all();
+        wake_.wait(lock, [this] { return !busy_; });
+        if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+    }
+
+private:
+    void run() {
+#if defined(__linux__)
+        pthread_setname_np(pthread_self(), "audio");
+#endif
+        std::unique_lock lock(mutex_);
+        for (;;) {
+            wake_.wait(lock, [this] { return busy_ || quit_; });
+            if (!busy_) return;  // quit (never while render() waits)
+            float* out = out_;
+            const int frames = frames_;
+            lock.unlock();
+            std::exception_ptr error;
+            try {
+                for (int done = 0; done < frames; done += piece_)
+                    render_(out + 2 * std::size_t(done), std::min(piece_, frames - done));
+            } catch (...) {
+                error = std::current_exception();
+            }
+            lock.lock();
+            error_ = error;
+            busy_ = false;
+            wake_.notify_all();
+        }
+    }
+
+    Render render_;
+    int piece_;
+    std::mutex mutex_;
+    std::condition_variable wake_;
+    float* out_ = nullptr;
+    int frames_ = 0;
+    bool busy_ = false, quit_ = false;
+    std::exception_ptr error_;
+    std::thread thread_;  // last: starts once the members above exist
+};
+
+}  // namespace
+
 struct AudioPipeline::Impl {
     audio::AudioConfig config;
     std::shared_ptr<const audio::WaveBank> bank;
     std::unique_ptr<audio::AudioStream> stream;
-    std::unique_ptr<audio::AudioOutput> output;
+    std::unique_ptr<audio::AudioOutput> output;  // live: the device; offline: the OpenAL loopback (or none)
+    std::unique_ptr<OfflineRenderer> offline;    // offline: the audio thread
+    std::unique_ptr<audio::Limiter> limiter;     // offline OpenAL: the mixer's limiter on its output
+    std::atomic<std::uint64_t> limited{0};       // its limitedFrames (written by the audio thread)
     std::vector<audio::VoiceEvent> events;
     bool muted = false;
+
+    audio::OpenAlOutput* openal() const { return dynamic_cast<audio::OpenAlOutput*>(output.get()); }
 };
 #else
 struct AudioPipeline::Impl {};
 #endif
 
-AudioPipeline::AudioPipeline(const Scene& scene, Mode mode) : mode_(mode) {
+AudioPipeline::AudioPipeline(const Scene& scene, Mode mode, Trace* trace) : mode_(mode) {
     impl_ = std::make_unique<Impl>();
 #if MN_HAVE_AUDIO
     Impl& a = *impl_;
@@ -45,29 +137,59 @@ AudioPipeline::AudioPipeline(const Scene& scene, Mode mode) : mode_(mode) {
     } catch (const std::runtime_error& e) {
         throw ConfigError(scene.path + ": audio: " + e.what());
     }
-    reset();
 #else
     (void)scene;
 #endif
+    reset(trace);
 }
 
-AudioPipeline::~AudioPipeline() {
+AudioPipeline::~AudioPipeline() { stop(); }
+
+void AudioPipeline::stop() {
 #if MN_HAVE_AUDIO
-    if (impl_ && impl_->output) impl_->output->stop();
+    if (!impl_) return;
+    impl_->offline.reset();
+    if (impl_->output) impl_->output->stop();
 #endif
 }
 
-void AudioPipeline::reset() {
+void AudioPipeline::reset(Trace* trace) {
     rendered_ = 0;
     requested_ = 0;
 #if MN_HAVE_AUDIO
     Impl& a = *impl_;
-    if (a.output) a.output->stop();
+    stop();
     a.output.reset();
     a.stream = std::make_unique<audio::AudioStream>(a.config, a.bank);
+    a.stream->setTrace(trace);
     if (mode_ == Mode::Offline) {
         // Sample n is simulation time n / sampleRate exactly (no latency offline).
         a.stream->simClock().anchor(0);
+        OfflineRenderer::Render render;
+        if (a.config.output == audio::OutputKind::OpenAl) {
+            // The WAV as OpenAL Soft renders it live (its panning, or HRTF), through the
+            // loopback device; the stream's mixer stays unused.
+            std::unique_ptr<audio::OpenAlOutput> al;
+            try {
+                al = std::make_unique<audio::OpenAlOutput>(*a.stream, true);
+            } catch (const audio::AudioDeviceError& e) {
+                throw OutputError(std::string("audio.output \"openal\" (headless WAV): ") + e.what());
+            }
+            al->simClock().anchor(0);
+            // OpenAL Soft does not limit float output: the same soft limiter as the mixer's
+            // bus keeps the 16-bit WAV from clipping (transparent below its threshold).
+            a.limiter = std::make_unique<audio::Limiter>(a.config.limiter, a.config.sampleRate);
+            a.limited.store(0, std::memory_order_relaxed);
+            render = [&a, al = al.get()](float* out, int frames) {
+                al->renderLoopback(out, frames);
+                a.limiter->process(out, frames);
+                a.limited.store(a.limiter->limitedFrames(), std::memory_order_relaxed);
+            };
+            a.output = std::move(al);
+        } else {
+            render = [stream = a.stream.get()](float* out, int frames) { stream->render(out, frames); };
+        }
+        a.offline = std::make_unique<OfflineRenderer>(std::move(render), a.config.bufferFrames);
     } else if (mode_ == Mode::Live) {
         try {
             if (a.config.output == audio::OutputKind::Sdl || a.config.output == audio::OutputKind::Wav)
@@ -81,12 +203,20 @@ void AudioPipeline::reset() {
             a.output.reset();
         }
     }
+#else
+    (void)trace;
 #endif
 }
 
 std::string AudioPipeline::description() const {
     switch (mode_) {
-        case Mode::Offline: return "offline (WAV)";
+        case Mode::Offline:
+#if MN_HAVE_AUDIO
+            if (const audio::OpenAlOutput* al = impl_->openal()) return "offline (WAV): " + al->description();
+            return "offline (WAV): mixer, equal-power pan";
+#else
+            return "offline (WAV): silence (no audio module)";
+#endif
         case Mode::None: return "off";
         case Mode::Live:
 #if MN_HAVE_AUDIO
@@ -136,7 +266,7 @@ void AudioPipeline::renderTo(double simTime, std::vector<float>& out) {
     out.assign(n * 2, 0.0f);
     rendered_ += n;
 #if MN_HAVE_AUDIO
-    if (mode_ == Mode::Offline && n > 0) impl_->stream->render(out.data(), int(n));
+    if (mode_ == Mode::Offline && n > 0 && impl_->offline) impl_->offline->render(out.data(), int(n));
 #endif
 }
 
@@ -163,6 +293,10 @@ void AudioPipeline::setMuted(bool muted) {
 
 std::size_t AudioPipeline::activeVoices() const {
 #if MN_HAVE_AUDIO
+    if (const audio::OpenAlOutput* al = impl_->openal()) {
+        const audio::OpenAlStats s = al->stats();  // a stolen source is started again at once
+        return std::size_t(s.started - s.stolen - s.ended);
+    }
     if (impl_->stream) return impl_->stream->stats().mixer.active;
 #endif
     return 0;
@@ -170,6 +304,7 @@ std::size_t AudioPipeline::activeVoices() const {
 
 std::uint64_t AudioPipeline::voicesStarted() const {
 #if MN_HAVE_AUDIO
+    if (const audio::OpenAlOutput* al = impl_->openal()) return al->stats().started;
     if (impl_->stream) return impl_->stream->stats().mixer.started;
 #endif
     return 0;
@@ -177,6 +312,7 @@ std::uint64_t AudioPipeline::voicesStarted() const {
 
 std::uint64_t AudioPipeline::limitedFrames() const {
 #if MN_HAVE_AUDIO
+    if (impl_->openal() && mode_ == Mode::Offline) return impl_->limited.load(std::memory_order_relaxed);
     if (impl_->stream) return impl_->stream->stats().mixer.limitedFrames;
 #endif
     return 0;

@@ -72,6 +72,9 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
     } catch (const ConfigError& e) {
         std::cerr << "minnaert-sandbox: " << e.what() << '\n';
         return kExitBadInput;
+    } catch (const OutputError& e) {  // the audio output for sound.wav cannot be opened
+        std::cerr << "minnaert-sandbox: " << e.what() << '\n';
+        return kExitDeviceOrOutput;
     } catch (const std::exception& e) {
         std::cerr << "minnaert-sandbox: the scene could not be set up: " << e.what() << '\n';
         return kExitSimulationFailed;
@@ -117,6 +120,7 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
 
     std::cerr << describeScene(scene) << "\n  headless: " << frames << " frames, outputs in "
               << oc.dir << "/\n";
+    if (wav) std::cerr << "  sound: " << runner->audio().description() << '\n';
     for (const std::string& k : scene.ignoredSections)
         std::cerr << "  note: section '" << k << "' ignored (its module is not built)\n";
 
@@ -258,6 +262,7 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
         m["simulationRealTimeFactor"] = st.simulationWall > 0 ? simTime / st.simulationWall : 0.0;
         m["systems"] = timingsToJson(runner->engine().timings());
         m["counts"] = runner->statsJson();
+        m["audio"] = runner->audio().description();
         m["estimate"] = {{"particles", scene.estimate.total()}, {"bytes", scene.estimate.bytes}};
         m["outputs"] = {{"dir", oc.dir},
                         {"pngFrames", st.pngFrames},

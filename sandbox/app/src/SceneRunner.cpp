@@ -28,6 +28,8 @@ SceneRunner::SceneRunner(const Scene& scene, AudioPipeline::Mode audio)
 SceneRunner::~SceneRunner() = default;
 
 void SceneRunner::build() {
+    // The audio thread records into the engine's trace: stop it before that goes.
+    if (audio_) audio_->stop();
     bubbles_.reset();
 #if MN_HAVE_SPH
     twoPhaseModule_ = nullptr;
@@ -65,10 +67,11 @@ void SceneRunner::build() {
     } catch (const std::exception& e) {
         throw SimulationError(std::string("setting up the scene: ") + e.what());
     }
+    Trace* trace = engine_->trace().enabled() ? &engine_->trace() : nullptr;
     if (!audio_)
-        audio_ = std::make_unique<AudioPipeline>(scene_, audioMode_);
+        audio_ = std::make_unique<AudioPipeline>(scene_, audioMode_, trace);
     else
-        audio_->reset();
+        audio_->reset(trace);
     bubbles_ = std::make_unique<BubblePipeline>(bubbleModule);
     frameEvents_.clear();
     totalEvents_ = 0;

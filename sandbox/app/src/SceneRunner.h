@@ -7,7 +7,9 @@
 // One frame: adaptive SPH steps through Engine::step until the frame's end
 // time (dt from SphModule::nextTimeStep), then Engine::frame (the frame
 // systems), then bubbles (cluster -> track -> acoustics -> events) and the
-// events' voices into the audio stream.
+// events' voices into the audio stream. The audio pipeline's thread (the
+// offline renderer or the live callback) records its lane "audio" into the
+// engine's trace when the scene traces.
 #include <cstdint>
 #include <memory>
 #include <stdexcept>

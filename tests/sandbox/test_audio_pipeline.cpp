@@ -1,0 +1,224 @@
+// The headless WAV paths of AudioPipeline, driven as the app drives them (push
+// a frame's bubble events, then renderTo the frame's end): the mixer (equal-power
+// pan), OpenAL Soft's loopback without HRTF and with HRTF. Where a voice sits,
+// when it starts, that the OpenAL path repeats itself, the limiter counter, and
+// the audio thread's lane in the trace.
+#include <doctest/doctest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <thread>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <minnaert/engine/Trace.h>
+
+#include "AudioPipeline.h"
+#include "Scene.h"
+
+#if MN_HAVE_AUDIO
+
+using namespace mn;
+using namespace mn::app;
+
+namespace {
+
+// Headless OpenAL: the loopback device needs no backend, but keep OpenAL off real devices.
+const int kAlDrivers = setenv("ALSOFT_DRIVERS", "null", 0);
+
+struct Path {
+    const char* name;
+    audio::OutputKind output;
+    bool hrtf;
+};
+// Output "sdl" (the default) renders the headless WAV through the mixer, "openal" through OpenAL.
+const Path kPaths[] = {{"mixer", audio::OutputKind::Sdl, false},
+                       {"openal", audio::OutputKind::OpenAl, false},
+                       {"openal+hrtf", audio::OutputKind::OpenAl, true}};
+
+Scene sceneFor(const Path& p) {
+    (void)kAlDrivers;
+    Scene s;
+    s.path = "audio_pipeline_test";
+    s.modules.audio.output = p.output;
+    s.modules.audio.hrtf = p.hrtf;
+    s.modules.audio.voices = 64;
+    return s;
+}
+
+BubbleEventRow bubble(double time, double x, double y, double z, double amplitude = 0.3) {
+    BubbleEventRow r;
+    r.time = time;
+    r.kind = "created";
+    r.radius = 0.001;
+    r.x = x, r.y = y, r.z = z;
+    r.frequency = 3000;
+    r.damping = 20;
+    r.amplitude = amplitude;
+    r.audible = true;
+    return r;
+}
+
+// The app's loop at 60 frames/s: each frame pushes the events of [t0, t1), then renders to t1.
+std::vector<float> run(AudioPipeline& a, std::vector<BubbleEventRow> events, double seconds) {
+    const float p[3] = {0, 0, 0}, f[3] = {0, 0, -1}, u[3] = {0, 1, 0};
+    a.setListener(p, f, u);
+    std::vector<float> all, out;
+    const int frames = int(std::lround(seconds * 60));
+    for (int k = 1; k <= frames; ++k) {
+        const double t0 = (k - 1) / 60.0, t1 = k / 60.0;
+        std::vector<BubbleEventRow> now;
+        for (const BubbleEventRow& e : events)
+            if (e.time >= t0 && e.time < t1) now.push_back(e);
+        a.push(now);
+        a.renderTo(t1, out);
+        all.insert(all.end(), out.begin(), out.end());
+    }
+    return all;
+}
+
+double rms(const std::vector<float>& stereo, int ch) {
+    double s = 0;
+    for (std::size_t i = std::size_t(ch); i < stereo.size(); i += 2) s += double(stereo[i]) * stereo[i];
+    return std::sqrt(s / double(stereo.size() / 2));
+}
+
+std::int64_t firstNonZero(const std::vector<float>& stereo) {
+    for (std::size_t i = 0; i < stereo.size(); ++i)
+        if (stereo[i] != 0.0f) return std::int64_t(i / 2);
+    return -1;
+}
+
+}  // namespace
+
+TEST_CASE("audio pipeline: a bubble 1 m to the left is at least 6 dB louder on the left, starting on its sample, on every headless path") {
+    // Off the 64-frame OpenAL chunk grid and the 256-frame buffers; a sine voice starts
+    // at phase 0, so its first non-zero sample is the one after its start.
+    const double t = 0.1 + 37.0 / 48000.0;
+    const std::int64_t start = 4837;
+    for (const Path& p : kPaths) {
+        CAPTURE(p.name);
+        AudioPipeline a(sceneFor(p), AudioPipeline::Mode::Offline);
+        CHECK(a.description().find(p.output == audio::OutputKind::OpenAl ? "OpenAL Soft loopback" : "mixer") !=
+              std::string::npos);
+        if (p.hrtf) CHECK(a.description().find("HRTF on") != std::string::npos);
+        const std::vector<float> s = run(a, {bubble(t, -1, 0, 0)}, 0.5);
+        REQUIRE(s.size() == 2u * 24000u);
+        const double left = rms(s, 0), right = rms(s, 1);
+        CAPTURE(left);
+        CAPTURE(right);
+        CHECK(20 * std::log10(left / std::max(right, 1e-30)) >= 6.0);
+        const std::int64_t first = firstNonZero(s);
+        CHECK(first >= start);
+        CHECK(first <= start + 1);
+        CHECK(a.voicesStarted() == 1);
+        CHECK(a.limitedFrames() == 0);  // one quiet voice: the limiter stays out
+    }
+}
+
+TEST_CASE("audio pipeline: the headless OpenAL path renders the same WAV twice, with and without HRTF") {
+    std::vector<BubbleEventRow> ev;
+    for (int i = 0; i < 40; ++i) {
+        BubbleEventRow r = bubble(0.01 * i + 0.0003 * (i % 7), std::sin(i) * 0.5, 0.1, -0.5 - 0.02 * i, 0.1);
+        r.frequency = 500 + 97 * i;
+        ev.push_back(r);
+    }
+    for (const Path& p : kPaths) {
+        if (p.output != audio::OutputKind::OpenAl) continue;
+        CAPTURE(p.name);
+        AudioPipeline a(sceneFor(p), AudioPipeline::Mode::Offline);
+        const std::vector<float> first = run(a, ev, 0.7);
+        AudioPipeline b(sceneFor(p), AudioPipeline::Mode::Offline);
+        const std::vector<float> second = run(b, ev, 0.7);
+        CHECK(rms(first, 0) > 0);
+        CHECK(first == second);
+        CHECK(a.voicesStarted() == 40);
+    }
+}
+
+TEST_CASE("audio pipeline: loud voices engage the limiter on the mixer and on the OpenAL path") {
+    std::vector<BubbleEventRow> ev;
+    for (int i = 0; i < 12; ++i) ev.push_back(bubble(0.02, 0.1 * i - 0.6, 0, -0.5, 1.0));
+    for (const Path& p : kPaths) {
+        CAPTURE(p.name);
+        AudioPipeline a(sceneFor(p), AudioPipeline::Mode::Offline);
+        const std::vector<float> s = run(a, ev, 0.3);
+        float peak = 0;
+        for (float x : s) peak = std::max(peak, std::abs(x));
+        CHECK(a.limitedFrames() > 1000);
+        CHECK(peak < 1.0f);
+    }
+}
+
+TEST_CASE("audio pipeline: the offline audio thread records its lane \"audio\" into the trace") {
+    for (const Path& p : kPaths) {
+        if (p.hrtf) continue;
+        CAPTURE(p.name);
+        Trace::Config tc;
+        tc.maxThreads = 4;
+        tc.eventsPerThread = 4096;
+        Trace trace(tc);
+        { MN_TRACE_ZONE(&trace, "main"); }  // the main thread's lane first
+        AudioPipeline a(sceneFor(p), AudioPipeline::Mode::Offline, &trace);
+        run(a, {bubble(0.05, -1, 0, 0)}, 0.25);  // 15 frames of 800 samples
+        a.stop();  // the audio thread gone: the trace may be written
+        std::ostringstream json;
+        trace.writeChromeJson(json);
+        const auto j = nlohmann::json::parse(json.str());
+        std::map<int, std::string> lanes;
+        std::map<std::string, int> zones;  // on the audio lane
+        for (const auto& e : j["traceEvents"])
+            if (e["ph"] == "M") lanes[e["tid"].get<int>()] = e["args"]["name"];
+        REQUIRE(lanes.size() == 2);
+        CHECK(lanes[1] == "audio");
+#if MN_TRACE_ENABLED
+        for (const auto& e : j["traceEvents"])
+            if (e["ph"] == "X" && lanes[e["tid"].get<int>()] == "audio") ++zones[e["name"].get<std::string>()];
+        CHECK(zones["audio.callback"] == 15 * 4);  // calls of at most 256 frames: 256, 256, 256, 32
+        if (p.output != audio::OutputKind::OpenAl) {  // the mixer's phases (OpenAL: the call only)
+            CHECK(zones["audio.events"] == 15 * 4);
+            CHECK(zones["audio.mix"] == 15 * 4);
+        }
+#endif
+    }
+}
+
+TEST_CASE("audio pipeline: live, the device's callback thread records the lane \"audio\" too (SDL dummy driver)") {
+    setenv("SDL_AUDIODRIVER", "dummy", 1);
+    for (const bool openal : {false, true}) {
+        CAPTURE(openal);
+        Scene scene = sceneFor(kPaths[openal ? 1 : 0]);
+        scene.modules.audio.openalLoopback = true;  // OpenAL: its loopback played through SDL
+        Trace::Config tc;
+        tc.maxThreads = 4;
+        tc.eventsPerThread = 4096;
+        Trace trace(tc);
+        AudioPipeline a(scene, AudioPipeline::Mode::Live, &trace);
+        REQUIRE_MESSAGE(a.deviceError().empty(), a.deviceError());
+        // Wait (bounded) for a few callbacks: each claims and names the lane, then records.
+        for (int i = 0; i < 300 && trace.recordedEvents() < 10; ++i)
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        a.stop();
+        std::ostringstream json;
+        trace.writeChromeJson(json);
+        const auto j = nlohmann::json::parse(json.str());
+        int audioLanes = 0, callbacks = 0;
+        std::map<int, std::string> lanes;
+        for (const auto& e : j["traceEvents"])
+            if (e["ph"] == "M") lanes[e["tid"].get<int>()] = e["args"]["name"];
+        for (const auto& [tid, name] : lanes) audioLanes += name == "audio" ? 1 : 0;
+        for (const auto& e : j["traceEvents"])
+            if (e["ph"] == "X" && e["name"] == "audio.callback") ++callbacks;
+        CHECK(audioLanes == 1);
+#if MN_TRACE_ENABLED
+        CHECK(callbacks >= 3);
+#endif
+    }
+}
+
+#endif  // MN_HAVE_AUDIO
