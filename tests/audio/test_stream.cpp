@@ -175,7 +175,7 @@ TEST_CASE("audio.stream: a loud bus engages the limiter and the stats count it, 
     CHECK(loud <= 40u * std::uint64_t(c.bufferFrames));
 }
 
-TEST_CASE("audio.stream: rendered on its own thread with a trace, the lane is \"audio\" with the callback's zones") {
+TEST_CASE("audio.stream: rendered on its own thread with a trace, the lane is named audio and holds the callback zones") {
     AudioConfig c = testConfig();
     AudioStream stream(c, std::make_shared<WaveBank>());
     Trace::Config tc;

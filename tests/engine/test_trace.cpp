@@ -62,7 +62,7 @@ TEST_CASE("trace: threads record at once into their own lanes, with names, nothi
     CHECK(trace.laneCount() == kThreads);
 }
 
-TEST_CASE("trace: a lane named from a string literal, without copying; unnamed lanes get their index") {
+TEST_CASE("trace: a lane named from a string literal without copying, and unnamed lanes named by their index") {
     Trace::Config cfg;
     cfg.eventsPerThread = 64;
     cfg.maxThreads = 4;

@@ -155,7 +155,7 @@ TEST_CASE("audio pipeline: loud voices engage the limiter on the mixer and on th
     }
 }
 
-TEST_CASE("audio pipeline: the offline audio thread records its lane \"audio\" into the trace") {
+TEST_CASE("audio pipeline: the offline audio thread records its lane, named audio, into the trace") {
     for (const Path& p : kPaths) {
         if (p.hrtf) continue;
         CAPTURE(p.name);
@@ -188,7 +188,7 @@ TEST_CASE("audio pipeline: the offline audio thread records its lane \"audio\" i
     }
 }
 
-TEST_CASE("audio pipeline: live, the device's callback thread records the lane \"audio\" too (SDL dummy driver)") {
+TEST_CASE("audio pipeline: live, the device callback thread records the audio lane too (SDL dummy driver)") {
     setenv("SDL_AUDIODRIVER", "dummy", 1);
     for (const bool openal : {false, true}) {
         CAPTURE(openal);
