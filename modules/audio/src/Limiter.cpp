@@ -49,7 +49,7 @@ void Limiter::process(float* s, int frames) {
         l *= gain_;
         r *= gain_;
         // Changed: the gain rides, or a sample is in the knee (softClip's own test).
-        changed += (bad || gain_ < 1.0f || std::max(std::abs(l), std::abs(r)) > t) ? 1 : 0;
+        changed += std::uint64_t(bad | (gain_ < 1.0f) | (std::max(std::abs(l), std::abs(r)) > t));  // no branch
         s[2 * i] = softClip(l);
         s[2 * i + 1] = softClip(r);
     }
