@@ -41,6 +41,7 @@ double sineErrorDb(Interpolation mode, int L, float f) {
     AudioConfig c = testConfig();
     c.interpolation = mode;
     c.limiter.enabled = false;
+    c.limiter.dcBlock = 0;  // the interpolation alone
     auto bank = std::make_shared<WaveBank>();
     VoiceEvent e = tone(0.0, f, 0.0f, 0.5f);
     e.waveform = bank->add(WaveTable::sineCycle(L));
@@ -250,6 +251,7 @@ TEST_CASE("audio.mixer: hundreds of voices never clip") {
 
 TEST_CASE("audio.limiter: transparent below the threshold, bounded above") {
     LimiterConfig lc;
+    lc.dcBlock = 0;
     Limiter lim(lc, 48000);
     std::vector<float> s(2 * 1000);
     for (std::size_t i = 0; i < s.size(); ++i) s[i] = 0.4f * std::sin(0.05f * float(i));
@@ -260,6 +262,43 @@ TEST_CASE("audio.limiter: transparent below the threshold, bounded above") {
     CHECK(lim.softClip(0.9f) < 0.9f);  // the knee bends
     CHECK(lim.softClip(0.9f) > lc.threshold);
     CHECK(lim.softClip(std::nanf("")) == 0.0f);
+}
+
+TEST_CASE("audio.limiter: the DC blocker removes an offset and passes a 100 Hz tone") {
+    LimiterConfig lc;  // dcBlock 5 Hz
+    Limiter lim(lc, 48000);
+    const int n = 48000;
+    std::vector<float> s(2 * n);
+    for (int i = 0; i < n; ++i)
+        s[2 * i] = s[2 * i + 1] = 0.1f + 0.3f * float(std::sin(2 * std::numbers::pi * 100.0 * i / 48000));
+    lim.process(s.data(), n);
+    // the last 0.5 s: mean ~0 (the offset decays as exp(-2 pi 5 t)), the tone's amplitude kept
+    double mean = 0, peak = 0;
+    for (int i = n / 2; i < n; ++i) {
+        mean += s[2 * i];
+        peak = std::max(peak, double(std::abs(s[2 * i])));
+    }
+    mean /= n / 2;
+    CHECK(std::abs(mean) < 1e-4);
+    // |H(100 Hz)| = 1 / sqrt(1 + (5 / 100)^2) for a first-order high-pass
+    CHECK(peak == doctest::Approx(0.3 / std::sqrt(1 + 0.05 * 0.05)).epsilon(2e-3));
+}
+
+TEST_CASE("audio.mixer: loud low rings leave no DC offset on the bus") {
+    // A tone starting at phase 0 has a mean of about A / omega0: 30 rings of a 100 Hz bubble.
+    for (float dc : {0.0f, 5.0f}) {
+        AudioConfig c = testConfig();
+        c.limiter.dcBlock = dc;
+        std::vector<VoiceEvent> ev;
+        for (int k = 0; k < 30; ++k) ev.push_back(tone(0.1 * k, 100.0f, 8.0f, 0.3f));
+        const auto out = renderOffline(c, std::make_shared<WaveBank>(), ev, 4.0);
+        double mean = 0;
+        for (std::size_t i = 0; i < out.size(); i += 2) mean += out[i];
+        mean /= double(out.size() / 2);
+        CAPTURE(dc);
+        if (dc > 0) CHECK(std::abs(mean) < 1e-4);
+        else CHECK(std::abs(mean) > 1e-3);  // the offset the blocker is there for
+    }
 }
 
 TEST_CASE("audio.limiter: counts the frames it changed, none below the threshold") {

@@ -125,3 +125,15 @@ TEST_CASE("Excitation: bad settings name the field") {
     c.retrigger = -0.1;
     CHECK_THROWS_WITH_AS(Excitation{c}, doctest::Contains("retrigger"), std::invalid_argument);
 }
+
+TEST_CASE("endedBubble: a burst, an escaped void and an absorbed bubble stop ringing; a handed-over one rings on") {
+    CHECK(endedBubble(event(BubbleEventKind::Popped, 5, 1.0, 0.01f, 0.0f, 0, kAtSurface)) == 5);
+    CHECK(endedBubble(event(BubbleEventKind::Popped, 5, 1.0, 0.01f, 0.1f)) == 5);  // resolved, vanished: its air escaped
+    CHECK(endedBubble(event(BubbleEventKind::Popped, 5, 1.0, 0.01f, 0.1f, 0, kHandedOver)) == 0);
+    CHECK(endedBubble(event(BubbleEventKind::Popped, 0x80000005u, 1.0, 1e-3f, 0.1f, 0, kSubgrid)) == 0);  // dissolved
+    CHECK(endedBubble(event(BubbleEventKind::Popped, 0x80000005u, 1.0, 1e-3f, 0.0f, 0, kSubgrid | kAtSurface)) ==
+          0x80000005u);
+    CHECK(endedBubble(event(BubbleEventKind::Merged, 5, 1.0, 0.01f, 0.1f, 9)) == 9);
+    CHECK(endedBubble(event(BubbleEventKind::Created, 5, 1.0, 0.01f, 0.1f)) == 0);
+    CHECK(endedBubble(event(BubbleEventKind::Split, 6, 1.0, 0.01f, 0.1f, 5)) == 0);
+}

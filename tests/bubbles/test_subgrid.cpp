@@ -285,8 +285,9 @@ TEST_CASE("Sub-grid: an impact's bubbles are born when the drop touches the pool
     frame(0.3f - V * float(dt), events, dt);  // now inside the pool's top
     REQUIRE(sg.impacts().size() == 1);
     REQUIRE(!events.empty());
-    // its lowest particle, falling at V, reached the pool's top particle (lowest - top) / V after 0
-    const double contact = (lowest - top) / V;
+    // its lowest particle, falling freely from V, came within a spacing of the pool's top one
+    const double gap = lowest - top - dx, g = 9.81;
+    const double contact = (std::sqrt(V * V + 2 * g * gap) - V) / g;
     REQUIRE(contact < dt);
     CHECK(sg.impacts()[0].time == doctest::Approx(contact).epsilon(1e-3));
     for (auto& e : events) CHECK(e.time == doctest::Approx(contact).epsilon(1e-3));

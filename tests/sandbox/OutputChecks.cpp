@@ -57,6 +57,19 @@ WavInfo readWavInfo(const std::string& path) {
     return w;
 }
 
+std::vector<float> readWavSamples(const std::string& path, int* sampleRate, int* channels) {
+    SF_INFO si{};
+    SNDFILE* f = sf_open(path.c_str(), SFM_READ, &si);
+    if (!f) return {};
+    std::vector<float> out(std::size_t(si.frames) * std::size_t(si.channels));
+    const sf_count_t got = sf_readf_float(f, out.data(), si.frames);
+    out.resize(std::size_t(std::max<sf_count_t>(got, 0)) * std::size_t(si.channels));
+    sf_close(f);
+    if (sampleRate) *sampleRate = si.samplerate;
+    if (channels) *channels = si.channels;
+    return out;
+}
+
 nlohmann::json readJsonFile(const std::string& path) {
     std::ifstream f(path);
     if (!f) throw std::runtime_error(path + ": missing");

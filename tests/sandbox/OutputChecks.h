@@ -25,6 +25,8 @@ struct WavInfo {
     double peak = 0, rms = 0;
 };
 WavInfo readWavInfo(const std::string& path);
+// Every sample, interleaved (empty when the file cannot be read).
+std::vector<float> readWavSamples(const std::string& path, int* sampleRate = nullptr, int* channels = nullptr);
 
 // Throws when the file is missing or not valid JSON.
 nlohmann::json readJsonFile(const std::string& path);

@@ -121,6 +121,44 @@ TEST_CASE("audio pipeline: a bubble 1 m to the left is at least 6 dB louder on t
     }
 }
 
+TEST_CASE("audio pipeline: a bubble that bursts stops ringing, another rings on, on every headless path") {
+    // Two long rings (decay 2 /s); at 0.3 s bubble 7 bursts (a row that ends it, no voice of its own).
+    auto ring = [](std::int64_t id, double freq) {
+        BubbleEventRow r = bubble(0.1, 0, 0, -1);
+        r.bubble = id;
+        r.frequency = freq;
+        r.damping = 2;
+        return r;
+    };
+    BubbleEventRow burst;
+    burst.time = 0.3;
+    burst.kind = "popped";
+    burst.bubble = 7;
+    burst.ends = 7;
+    auto level = [](const std::vector<float>& s, double t0, double t1) {
+        double e = 0;
+        for (std::size_t i = std::size_t(t0 * 48000) * 2; i < std::size_t(t1 * 48000) * 2; ++i) e += double(s[i]) * s[i];
+        return std::sqrt(e / ((t1 - t0) * 48000 * 2));
+    };
+    for (const Path& p : kPaths) {
+        CAPTURE(p.name);
+        AudioPipeline one(sceneFor(p), AudioPipeline::Mode::Offline);
+        const std::vector<float> alone = run(one, {ring(7, 440)}, 0.5);
+        AudioPipeline cut(sceneFor(p), AudioPipeline::Mode::Offline);
+        const std::vector<float> burstOnly = run(cut, {ring(7, 440), burst}, 0.5);
+        AudioPipeline two(sceneFor(p), AudioPipeline::Mode::Offline);
+        const std::vector<float> other = run(two, {ring(7, 440), ring(8, 660), burst}, 0.5);
+        AudioPipeline ref(sceneFor(p), AudioPipeline::Mode::Offline);
+        const std::vector<float> eight = run(ref, {ring(8, 660)}, 0.5);
+        CHECK(level(alone, 0.35, 0.5) > 0.05);                                  // it would ring on
+        CHECK(level(burstOnly, 0.1, 0.3) == doctest::Approx(level(alone, 0.1, 0.3)).epsilon(1e-3));
+        // silent once it faded (what is left at first is the DC blocker's tail, below 5 Hz)
+        CHECK(level(burstOnly, 0.31, 0.5) < 1e-2 * level(alone, 0.31, 0.5));
+        CHECK(level(burstOnly, 0.45, 0.5) < 1e-4 * level(alone, 0.45, 0.5));
+        CHECK(level(other, 0.31, 0.5) == doctest::Approx(level(eight, 0.31, 0.5)).epsilon(0.02));  // 8 unaffected
+    }
+}
+
 TEST_CASE("audio pipeline: the headless OpenAL path renders the same WAV twice, with and without HRTF") {
     std::vector<BubbleEventRow> ev;
     for (int i = 0; i < 40; ++i) {

@@ -1,7 +1,7 @@
 // What a user sees, asserted through the app's own SceneRunner (the engine with every module
 // the scene switches on): a pool nobody disturbs stays at rest and makes no air and no bubble
 // event; a drop makes events soon after it touches the water and none before, and the pool
-// is calm again afterwards.
+// is calm again afterwards; and it sounds like one: silence, a plink at the touch, silence.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "AppOptions.h"
+#include "ChildProcess.h"
+#include "OutputChecks.h"
 #include "Scene.h"
 #include "SceneRunner.h"
 
@@ -129,4 +131,65 @@ TEST_CASE("a drop into the pool: no event before it touches the water, events wi
     CHECK(firstEvent <= touch + 0.3);
     CHECK(lastEvent <= touch + 3.0);
     CHECK(maxSpeedLate <= 0.10f);
+}
+
+TEST_CASE("a drop sounds like one: silence before the touch, a plink near -12 dBFS at it, silence after, no click") {
+    // The sandbox itself, headless, as a user runs it; the WAV and its sound report.
+    Scene scene = load("drop_into_pool");
+    const auto& drop = scene.modules.sph.drops.at(0);
+    const std::string dir = mn::test::testOutDir("drop_sound");
+    const mn::test::ChildResult r =
+        mn::test::runSandbox({"--headless", "-q", "-d", "2.5", "--frames-every", "0", "--snapshots-every", "0",
+                              "--no-mp4", "--no-trace", "-o", dir, kScenes + "drop_into_pool.json"}, 300);
+    REQUIRE(r.exitCode == 0);
+    // The drop's lowest point reaches the pool's surface (0.189 m) at t_touch.
+    const double g = 9.81, v0 = -drop.velocity.y, fall = drop.center.y - drop.radius - 0.189;
+    const double touch = drop.time + (-v0 + std::sqrt(v0 * v0 + 2 * g * fall)) / g;
+
+    int rate = 0, channels = 0;
+    const std::vector<float> s = mn::test::readWavSamples(dir + "/sound.wav", &rate, &channels);
+    REQUIRE(channels == 2);
+    REQUIRE(s.size() == std::size_t(2.5 * rate) * 2);
+    // RMS of each 100 ms window [dBFS].
+    const std::size_t w = std::size_t(rate) / 10;
+    std::vector<double> db;
+    for (std::size_t k = 0; (k + 1) * w * 2 <= s.size(); ++k) {
+        double p = 0;
+        for (std::size_t i = 2 * k * w; i < 2 * (k + 1) * w; ++i) p += double(s[i]) * s[i];
+        p /= double(2 * w);
+        db.push_back(p > 0 ? 10 * std::log10(p) : -300.0);
+    }
+    double before = -300, after = -300, loudest = -300;
+    for (std::size_t k = 0; k < db.size(); ++k) {
+        const double t0 = 0.1 * double(k);
+        if (t0 + 0.1 <= touch - 0.01) before = std::max(before, db[k]);
+        if (t0 >= 2.0) after = std::max(after, db[k]);
+        loudest = std::max(loudest, db[k]);
+    }
+    const nlohmann::json rep = mn::test::readJsonFile(dir + "/sound_report.json");
+    const nlohmann::json& imp = rep["impacts"];
+    MESSAGE("touch at " << touch << " s; loudest 100 ms window before it " << before << " dBFS, from 2 s on " << after
+                        << " dBFS, overall " << loudest << " dBFS; impacts " << imp["count"] << ", first at "
+                        << imp["list"][0]["time"] << " s heard at " << imp["list"][0]["onset"] << " s, peak "
+                        << imp["list"][0]["peakDbfs"] << " dBFS; click ratio " << rep["clicks"]["clickRatioDb"]
+                        << " dB; limiter " << rep["limiter"]["engagedFrames"] << " frames; DC "
+                        << rep["dcOffset"]["maxAbs"] << "; " << rep["loudness"]["integratedLufs"] << " LUFS");
+    CHECK(before <= -60);  // silence before the drop touches
+    CHECK(after <= -60);   // and once the splash's rings have decayed
+    CHECK(loudest > -40);  // something was heard in between
+    REQUIRE(imp["count"].get<int>() >= 1);
+    const double first = imp["list"][0]["time"];
+    CHECK(std::abs(first - touch) <= 0.01);  // the impact the simulation saw is the touch
+    CHECK(imp["impactsMissed"] == 0);        // every impact that entrained air is heard within 50 ms
+    REQUIRE(imp["list"][0]["onset"].is_number());
+    CHECK(imp["list"][0]["onset"].get<double>() - touch <= 0.05);
+    const double peak = imp["list"][0]["peakDbfs"];
+    CHECK(peak >= -18);  // the plink's level: near -12 dBFS
+    CHECK(peak <= -6);
+    CHECK(rep["windows"]["silenceOk"] == true);  // nothing sounds where no voice was asked for
+    CHECK(rep["clicks"]["clickRatioDb"].get<double>() <= 3);
+    CHECK(rep["clippedSamples"] == 0);
+    CHECK(rep["limiter"]["engagedFrames"] == 0);
+    CHECK(std::abs(rep["dcOffset"]["maxAbs"].get<double>()) < 1e-3);
+    CHECK(rep["ok"] == true);
 }

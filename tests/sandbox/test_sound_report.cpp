@@ -99,13 +99,16 @@ TEST_CASE("sandbox.sound_report: EBU Tech 3341 case 1, 1 kHz stereo at -23 dBFS,
     CHECK(*f.loudnessRangeLu < 0.1);  // a steady tone has no loudness range
 }
 
-TEST_CASE("sandbox.sound_report: a burst after an impact is heard; an impact with nothing after it is missed") {
+TEST_CASE("sandbox.sound_report: a burst after an impact is voiced and heard; an impact with nothing after it is missed") {
     std::vector<float> lr = silence(4.0);
     addBurst(lr, 1.013, 0.5);
     {
         SoundAnalyzer a(kRate, kFrameDt);
         a.addImpact(1.0);
+        a.addVoice(1.013, 1.013 + std::log(1000.0) / 30);
         const SoundFigures f = analyse(lr, a);
+        CHECK(f.impactsVoiced == 1);
+        CHECK(f.impacts[0].voiced);
         REQUIRE(f.onsets.size() == 1);
         CHECK(f.onsets[0] >= 1.013 - SoundAnalyzer::kHop);
         CHECK(f.onsets[0] <= 1.013 + SoundAnalyzer::kHop);
@@ -116,20 +119,69 @@ TEST_CASE("sandbox.sound_report: a burst after an impact is heard; an impact wit
         CHECK(f.impactsOk);
         const nlohmann::json j = a.report();
         CHECK(j["impacts"]["list"][0]["delay"].get<double>() == doctest::Approx(*f.impacts[0].onset - 1.0));
+        // the plink's peak: amplitude 0.5 x the attack-and-decay envelope's largest sine sample
+        double peak = 0;
+        for (std::size_t i = 0; i < lr.size(); ++i) peak = std::max(peak, double(std::fabs(lr[i])));
+        CHECK(peak > 0.45);
+        CHECK(f.impacts[0].peakDb == doctest::Approx(20 * std::log10(peak)).epsilon(1e-6));
+        CHECK(*f.impactPeakMedianDb == doctest::Approx(f.impacts[0].peakDb));
+    }
+    {
+        // two impacts: the peak of each is its own burst's (300 ms after it), not the other's
+        std::vector<float> two = silence(4.0);
+        addBurst(two, 1.0, 0.5);
+        addBurst(two, 2.5, 0.125);
+        SoundAnalyzer a(kRate, kFrameDt);
+        a.addImpact(1.0);
+        a.addImpact(2.5);
+        const SoundFigures f = analyse(two, a);
+        REQUIRE(f.impacts.size() == 2);
+        CHECK(f.impacts[0].peakDb - f.impacts[1].peakDb == doctest::Approx(12.04).epsilon(0.01));
+        CHECK(*f.impactPeakMaxDb == doctest::Approx(f.impacts[0].peakDb));
     }
     {
         SoundAnalyzer a(kRate, kFrameDt);
-        a.addImpact(3.0);  // nothing sounds near 3 s
+        a.addImpact(3.0);  // nothing sounds near 3 s, no voice was asked for
+        a.addVoice(1.013, 1.013 + std::log(1000.0) / 30);
         const SoundFigures f = analyse(lr, a);
         CHECK(f.impactsHeard == 0);
         CHECK(f.impactsMissed == 1);
+        CHECK(f.impactsUnvoiced == 1);
         CHECK_FALSE(f.impactsOk);
         CHECK_FALSE(f.ok);
     }
     {
-        // A burst at -60 dBFS peak is under the onset threshold (-50 dBFS).
+        // A voice at the impact that the signal does not show (dense sound, or too quiet):
+        // voiced, so the impact passes, but not heard.
+        SoundAnalyzer a(kRate, kFrameDt);
+        a.addImpact(3.0);
+        a.addVoice(3.02, 3.1);
+        const SoundFigures f = analyse(lr, a);
+        CHECK(f.impactsVoiced == 1);
+        CHECK(f.impactsHeard == 0);
+        CHECK(f.impactsOk);
+    }
+    {
+        // A second impact 20 ms after the first is inside the first's onset (the detector
+        // resolves onsets 30 ms apart): heard; one 80 ms after, with nothing new, is not.
+        SoundAnalyzer a(kRate, kFrameDt);
+        a.addImpact(0.993);
+        a.addImpact(1.013);
+        a.addImpact(1.073);
+        const SoundFigures f = analyse(lr, a);
+        CHECK(f.impacts[0].onset.has_value());
+        CHECK(f.impacts[1].onset.has_value());
+        CHECK_FALSE(f.impacts[2].onset.has_value());
+    }
+    {
+        // A burst at -80 dBFS peak is under the onset threshold (-80 dBFS over a 5 ms hop); one at -60 is not.
         std::vector<float> quiet = silence(2.0);
         addBurst(quiet, 1.013, 1e-3);
+        SoundAnalyzer heard(kRate, kFrameDt);
+        heard.addImpact(1.0);
+        CHECK(analyse(quiet, heard).impactsHeard == 1);
+        quiet = silence(2.0);
+        addBurst(quiet, 1.013, 1e-4);
         SoundAnalyzer a(kRate, kFrameDt);
         a.addImpact(1.0);
         const SoundFigures f = analyse(quiet, a);
@@ -140,6 +192,7 @@ TEST_CASE("sandbox.sound_report: a burst after an impact is heard; an impact wit
         // Midway through a run an impact whose interval is still coming is pending.
         SoundAnalyzer a(kRate, kFrameDt);
         a.addImpact(0.98);
+        a.addVoice(0.99, 1.2);
         a.addSamples(silence(1.0));
         SoundFigures f = a.figures();
         CHECK(f.impactsPending == 1);
@@ -210,18 +263,40 @@ TEST_CASE("sandbox.sound_report: pops on the frame clock raise the click ratio, 
         }
         SoundAnalyzer a(kRate, kFrameDt);
         const SoundFigures f = analyse(lr, a);
-        MESSAGE("spread over the frame: ", f.clickRatioDb, " dB");
-        CHECK(std::fabs(f.clickRatioDb) < 3);
+        MESSAGE("spread over the frame: ", f.clickRatioDb, " dB, ", f.clickMeanRatioDb, " dB to the mean");
+        CHECK(f.clickRatioDb < 3);
+        CHECK(std::fabs(f.clickMeanRatioDb) < 3);
         CHECK(f.clicksOk);
     }
     {
-        // The same pops 4 ms after each frame boundary: outside the +-1 ms windows.
+        // The same pops 4 ms after each frame boundary: outside the boundary's +-1 ms
+        // window, and that phase is the loudest.
         std::vector<float> lr = silence(seconds);
         std::mt19937 rng(1);
         for (std::size_t k = 1; k < frames; ++k) addPop(lr, k * frameSamples + kRate * 4 / 1000, rng);
         SoundAnalyzer a(kRate, kFrameDt);
         const SoundFigures f = analyse(lr, a);
-        CHECK(std::fabs(f.clickRatioDb) < 3);
+        CHECK(f.clickRatioDb < -10);
+        CHECK(f.clicksOk);
+    }
+    {
+        // A few real events that happen to lie 2 ms before a boundary (a fast-decaying
+        // 14 kHz ring, whose onset reaches above the cutoff) among others elsewhere: the
+        // boundary is not louder than every other phase.
+        std::vector<float> lr = silence(seconds);
+        auto tick = [&](double t0) {
+            for (std::size_t n = std::size_t(t0 * kRate); n < std::size_t((t0 + 0.01) * kRate); ++n) {
+                const double t = double(n) / kRate - t0;
+                const double att = t < 0.001 ? 0.5 * (1 - std::cos(M_PI * t / 0.001)) : 1.0;
+                lr[2 * n] = lr[2 * n + 1] += float(0.2 * att * std::exp(-2900 * t) * std::sin(2 * M_PI * 14000 * t));
+            }
+        };
+        for (int k : {25, 64, 90}) tick(k * kFrameDt - 0.002);
+        for (double t : {1.01, 2.345, 4.567, 5.2, 7.77}) tick(t);
+        SoundAnalyzer a(kRate, kFrameDt);
+        const SoundFigures f = analyse(lr, a);
+        MESSAGE("ticks near boundaries: ", f.clickRatioDb, " dB, ", f.clickMeanRatioDb, " dB to the mean");
+        CHECK(f.clicksOk);
     }
     {
         // A smooth 1 kHz burst (10 ms Hann) centred on every frame boundary has

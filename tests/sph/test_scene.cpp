@@ -12,6 +12,7 @@ TEST_CASE("shipped scenes parse and build particles inside the container") {
         ConfigReader r = ConfigReader::fromFile(std::string(MN_SOURCE_DIR) + "/" + file);
         SceneConfig c = readSphConfig(r);
         (void)r.string("name", ""), (void)r.string("description", ""), (void)r.number("duration", 0);
+        if (r.has("acoustics")) (void)r.object("acoustics");  // another module's section
         r.finish();
         c.spacing *= 2;  // coarser for the test
         Simulation sim(c);

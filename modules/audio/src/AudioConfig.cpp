@@ -98,6 +98,7 @@ AudioConfig readAudioConfig(ConfigReader& scene) {
     c.limiter.threshold = float(lim.number("threshold", c.limiter.threshold, {.min = 0, .max = 1, .exclusiveMin = true}));
     c.limiter.ceiling = float(lim.number("ceiling", c.limiter.ceiling, {.min = 0, .max = 1, .exclusiveMin = true}));
     c.limiter.release = float(lim.number("release", c.limiter.release, {.min = 0, .max = 100, .exclusiveMin = true}));
+    c.limiter.dcBlock = float(lim.number("dcBlock", c.limiter.dcBlock, {.min = 0, .max = 100}));
     lim.finish();
     a.finish();
     try {

@@ -124,6 +124,7 @@ void AudioStream::render(float* out, int frames) {
     late_.store(m.late, std::memory_order_relaxed);
     pendingFull_.store(m.pendingFull, std::memory_order_relaxed);
     hardCuts_.store(m.hardCuts, std::memory_order_relaxed);
+    released_.store(m.released, std::memory_order_relaxed);
     limited_.store(m.limitedFrames, std::memory_order_relaxed);
     active_.store(m.active, std::memory_order_relaxed);
     peakActive_.store(m.peakActive, std::memory_order_relaxed);
@@ -156,6 +157,7 @@ StreamStats AudioStream::stats() const {
     s.mixer.late = late_.load(r);
     s.mixer.pendingFull = pendingFull_.load(r);
     s.mixer.hardCuts = hardCuts_.load(r);
+    s.mixer.released = released_.load(r);
     s.mixer.limitedFrames = limited_.load(r);
     s.mixer.active = active_.load(r);
     s.mixer.peakActive = peakActive_.load(r);

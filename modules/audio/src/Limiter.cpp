@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace mn::audio {
 
 Limiter::Limiter(const LimiterConfig& config, int sampleRate) : config_(config) {
     attackCoef_ = float(std::exp(-1.0 / (1e-3 * sampleRate)));
     releaseCoef_ = float(std::exp(-1.0 / (double(config.release) * sampleRate)));
+    if (config.dcBlock > 0) dcR_ = float(std::exp(-2.0 * std::numbers::pi * double(config.dcBlock) / sampleRate));
 }
 
 float Limiter::softClip(float x) const {
@@ -20,6 +22,22 @@ float Limiter::softClip(float x) const {
 
 void Limiter::process(float* s, int frames) {
     std::uint64_t changed = 0;
+    if (dcR_ > 0) {
+        for (int i = 0; i < frames; ++i) {
+            bool bad = false;
+            for (int ch = 0; ch < 2; ++ch) {
+                const float in = s[2 * i + ch];
+                bad |= !std::isfinite(in);
+                const float x = std::isfinite(in) ? in : 0.0f;
+                float y = x - dcX_[ch] + dcR_ * dcY_[ch];
+                if (std::abs(y) < 1e-20f) y = 0.0f;  // no denormals after a long silence
+                dcX_[ch] = x;
+                dcY_[ch] = y;
+                s[2 * i + ch] = y;
+            }
+            changed += bad ? 1 : 0;  // (not seen by the stages below any more)
+        }
+    }
     if (!config_.enabled) {
         // Still never exceed full scale: hard clip as the last resort.
         for (int i = 0; i < frames; ++i) {

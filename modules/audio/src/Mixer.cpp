@@ -80,6 +80,7 @@ Mixer::Mixer(const AudioConfig& config, std::shared_ptr<const WaveBank> bank)
     shift_.resize(n); fracScale_.resize(n); limit_.resize(n); table_.resize(n); gateIdx_.resize(n); gateStop_.resize(n);
     offset_.resize(n); releasing_.resize(n); oneShotEnd_.resize(n); tableLength_.resize(n); amp_.resize(n);
     where_.resize(n);
+    bubble_.resize(n);
     heap_.resize(std::size_t(config_.pendingCapacity));
     starts_.resize(std::size_t(config_.pendingCapacity) + n);
     mono_.resize(kBlock + kLanes);
@@ -139,7 +140,7 @@ void Mixer::moveVoice(int from, int to) {
     nextL_[t] = nextL_[f]; nextR_[t] = nextR_[f]; shift_[t] = shift_[f]; fracScale_[t] = fracScale_[f]; limit_[t] = limit_[f];
     table_[t] = table_[f]; gateIdx_[t] = gateIdx_[f]; gateStop_[t] = gateStop_[f]; offset_[t] = offset_[f];
     releasing_[t] = releasing_[f]; oneShotEnd_[t] = oneShotEnd_[f]; tableLength_[t] = tableLength_[f];
-    amp_[t] = amp_[f]; where_[t] = where_[f];
+    amp_[t] = amp_[f]; where_[t] = where_[f]; bubble_[t] = bubble_[f];
 }
 
 void Mixer::startVoice(const VoiceEvent& e, int frameOffset, const Listener& listener) {
@@ -243,6 +244,7 @@ void Mixer::startVoice(const VoiceEvent& e, int frameOffset, const Listener& lis
     oneShotEnd_[i] = table.looped() ? 0 : 1;
     amp_[i] = e.amplitude;
     where_[i] = e.position;
+    bubble_[i] = e.bubbleId;
     ++sustaining_;
     ++stats_.started;
     if (stealHeapValid_) {  // the newcomer is a candidate for the next steal in this block
@@ -259,6 +261,16 @@ void Mixer::startDue(std::int64_t blockEnd, const Listener& listener) {
         std::pop_heap(heap_.begin(), heap_.begin() + std::ptrdiff_t(pendingSize_), heapLess<Pending, Pending>);
         const Pending& p = heap_[--pendingSize_];
         std::int64_t off = p.start - position_;
+        if (p.event.flags & kVoiceRelease) {
+            // The bubble ended: its voices fade out (from this block's start: a fade is
+            // 2 ms, a block 5 ms at most).
+            for (int v = 0; v < count_; ++v)
+                if (bubble_[std::size_t(v)] == p.event.bubbleId && !releasing_[std::size_t(v)]) {
+                    beginRelease(v);
+                    ++stats_.released;
+                }
+            continue;
+        }
         if (off < 0) {
             ++stats_.late;
             off = 0;

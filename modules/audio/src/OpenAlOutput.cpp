@@ -32,6 +32,8 @@ struct AlVoice {
     std::int64_t start = 0;  // output sample of its start
     float basePitch = 1, damping = 0, glide = 0, amplitude = 0;
     bool looped = true;
+    std::uint32_t bubble = 0;
+    std::int64_t release = -1;  // output sample its release fade began (-1: none)
 };
 
 struct PendingStart {
@@ -62,7 +64,7 @@ struct OpenAlOutput::Impl {
     // Counters written by the update thread, read by stats() from any thread.
     std::atomic<std::uint64_t> started{0}, stolen{0}, culled{0}, ended{0};
     Listener listener{};
-    int attackFrames = 0;
+    int attackFrames = 0, fadeFrames = 1;
 
     Impl(AudioStream& s, bool lb)
         : stream(s),
@@ -170,6 +172,7 @@ struct OpenAlOutput::Impl {
         pending.reserve(std::size_t(c.pendingCapacity));
         scratch.resize(1024);
         attackFrames = std::max(1, int(std::lround(double(c.attackTime) * c.sampleRate)));
+        fadeFrames = std::max(1, int(std::lround(double(c.stealFadeTime) * c.sampleRate)));
     }
 
     float envelope(const AlVoice& v, std::int64_t at) const {
@@ -178,10 +181,21 @@ struct OpenAlOutput::Impl {
         double g = v.amplitude * std::exp(-double(v.damping) * t);
         const double a = double(at - v.start) / attackFrames;
         if (a < 1) g *= 0.5 - 0.5 * std::cos(std::numbers::pi * a);  // raised-cosine attack
+        if (v.release >= 0) g *= std::max(0.0, 1.0 - double(at - v.release) / fadeFrames);  // released: linear fade
         return float(g);
     }
 
+    // A release event: the voices of that bubble fade out from `at` (the gain is updated per chunk).
+    void releaseVoices(std::uint32_t bubble, std::int64_t at) {
+        for (AlVoice& v : voices)
+            if (v.playing && v.bubble == bubble && v.release < 0) v.release = at;
+    }
+
     void startVoice(const VoiceEvent& e, std::int64_t at) {
+        if (e.flags & kVoiceRelease) {
+            releaseVoices(e.bubbleId, at);
+            return;
+        }
         const AudioConfig& c = stream.config();
         const WaveBank& bank = *stream.bank();
         if (e.waveform >= bank.size() || !(e.amplitude > 0)) {
@@ -208,6 +222,8 @@ struct OpenAlOutput::Impl {
         AlVoice& v = *slot;
         v.playing = true;
         v.start = at;
+        v.release = -1;
+        v.bubble = e.bubbleId;
         v.looped = looped;
         v.damping = e.damping;
         v.glide = looped ? e.glide : 0.0f;
@@ -264,7 +280,8 @@ struct OpenAlOutput::Impl {
             ALint state = AL_PLAYING;
             alGetSourcei(v.source, AL_SOURCE_STATE, &state);
             const float g = envelope(v, now + frames / 2);
-            if ((!v.looped && state == AL_STOPPED) || (g < c.cullLevel && now > v.start + attackFrames)) {
+            const bool faded = v.release >= 0 && now >= v.release + fadeFrames;
+            if ((!v.looped && state == AL_STOPPED) || faded || (g < c.cullLevel && now > v.start + attackFrames)) {
                 alSourceStop(v.source);
                 v.playing = false;
                 ended.fetch_add(1, std::memory_order_relaxed);

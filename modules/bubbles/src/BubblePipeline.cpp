@@ -62,8 +62,25 @@ void BubblePipeline::subgrid(JobSystem& jobs, double time, double dt, std::span<
 }
 
 void BubblePipeline::adopt(std::span<const Handover> handovers) {
+    const float cell = clusterer_.config().cellSize;
     for (const Handover& h : handovers) {
         const float r = float(std::cbrt(3.0 * double(h.volume) / (4.0 * std::numbers::pi)));
+        if (!h.born) {
+            // The resolved bubble this continues vanished in this frame's tracking: the
+            // nearest such, within a cell of its surface (flag it: it lives on).
+            BubbleEvent* best = nullptr;
+            float bestD = 3.4e38f;
+            for (std::size_t k = emitted_; k < events_.size(); ++k) {
+                BubbleEvent& e = events_[k];
+                if (e.kind != BubbleEventKind::Popped || (e.flags & (kSubgrid | kAtSurface | kHandedOver))) continue;
+                const float d = length(e.position - h.position);
+                if (d <= e.radius + cell && d < bestD) {
+                    bestD = d;
+                    best = &e;
+                }
+            }
+            if (best) best->flags |= kHandedOver;
+        }
         subgrid_.adopt(h.time, h.position, r, h.born, events_, clusterer_.depthBelowSurface(h.position));
     }
 }
@@ -73,7 +90,8 @@ void BubblePipeline::emit() {
     fillAcoustics(acoustics_, fresh, &excitation_);
     for (const BubbleEvent& e : fresh) {
         ++stats_.events;
-        if (!(e.flags & kAudible) && !config_.pushInaudible) {
+        // Inaudible events are culled, but not those that end a bubble: the host stops its ring.
+        if (!(e.flags & kAudible) && !config_.pushInaudible && endedBubble(e) == 0) {
             ++stats_.culled;
             continue;
         }

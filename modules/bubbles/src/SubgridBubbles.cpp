@@ -183,9 +183,14 @@ void SubgridBubbles::detectDrops(JobSystem& jobs, double time, double dt, const 
             const float surface = c.surfaceHeightAbove(p);
             const float depth = float(diameter);
             // Contact: when the drop's lowest particle (a frame ago, falling at `speed`)
-            // reached the body's surface under it, inside this frame.
-            const double gap = double(drop.bottom) - double(drop.bodyTop);
-            const double contact = time - dt + std::clamp(gap / speed, 0.0, dt);
+            // reaches the body's top particle under it. The components join when the drop is
+            // within a cell of the surface, so that can lie up to a frame ahead: the voice
+            // is scheduled then (the audio side places future events exactly).
+            // Particles touch one spacing apart; the drop falls freely: gap = V t + g t^2 / 2.
+            const double spacing = std::cbrt(double(config_.liquidParticleVolume)), g = config_.medium.gravity;
+            const double gap = std::max(0.0, double(drop.bottom) - double(drop.bodyTop) - spacing);
+            const double fall = g > 0 ? (std::sqrt(speed * speed + 2.0 * g * gap) - speed) / g : gap / speed;
+            const double contact = time - dt + std::clamp(fall, 0.0, 2.0 * dt);
             p[up] = surface - depth;
             spawnForImpact(contact, p, speed, diameter, events, depth);
         }

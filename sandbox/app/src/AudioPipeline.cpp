@@ -113,7 +113,7 @@ struct AudioPipeline::Impl {
     std::unique_ptr<OfflineRenderer> offline;    // offline: the audio thread
     std::unique_ptr<audio::Limiter> limiter;     // offline OpenAL: the mixer's limiter on its output
     std::atomic<std::uint64_t> limited{0};       // its limitedFrames (written by the audio thread)
-    std::vector<audio::VoiceEvent> events;
+    std::vector<audio::VoiceEvent> events, releases;
     bool muted = false;
 
     audio::OpenAlOutput* openal() const { return dynamic_cast<audio::OpenAlOutput*>(output.get()); }
@@ -232,7 +232,18 @@ void AudioPipeline::push(std::span<BubbleEventRow> rows) {
     if (mode_ == Mode::None) return;
     Impl& a = *impl_;
     a.events.clear();
+    a.releases.clear();
+    spans_.clear();
     for (BubbleEventRow& r : rows) {
+        if (r.ends >= 0) {
+            // The bubble burst or was absorbed: its ring stops (before this event's own voice,
+            // a pop of the same bubble, which the same time and a later push keep).
+            audio::VoiceEvent rel;
+            rel.time = r.time;
+            rel.bubbleId = std::uint32_t(r.ends);
+            rel.flags = audio::kVoiceRelease;
+            a.releases.push_back(rel);
+        }
         if (!(r.frequency > 0) || !(r.amplitude > 0) || !r.audible) continue;
         audio::VoiceEvent v;
         v.time = r.time;
@@ -252,9 +263,19 @@ void AudioPipeline::push(std::span<BubbleEventRow> rows) {
             v.glide = 0;
         }
         a.events.push_back(v);
+        const audio::WaveTable& table = (*a.bank)[v.waveform];
+        const double length = table.looped() ? (v.damping > 0 ? std::log(1000.0) / v.damping : 1e9)
+                                             : double(table.length()) / table.sampleRate();
+        spans_.push_back({r.time, r.time + length});
     }
-    if (a.muted || a.events.empty()) return;
-    requested_ += a.stream->push(std::span<const audio::VoiceEvent>(a.events));
+    if (!a.releases.empty()) a.stream->push(std::span<const audio::VoiceEvent>(a.releases));
+    if (a.muted || a.events.empty()) {
+        spans_.clear();
+        return;
+    }
+    const std::size_t accepted = a.stream->push(std::span<const audio::VoiceEvent>(a.events));
+    requested_ += accepted;
+    spans_.resize(std::min(spans_.size(), accepted));
 #else
     (void)rows;
 #endif

@@ -60,6 +60,12 @@ public:
     // Simulation thread: voices for this frame's audible bubble events
     // (rows are marked audible when a voice was requested).
     void push(std::span<BubbleEventRow> rows);
+    // When each voice of the last push() sounds: from its event time until its ring
+    // has decayed 60 dB (ln 1000 / damping) or its one-shot table ends [s].
+    struct VoiceSpan {
+        double start = 0, end = 0;
+    };
+    const std::vector<VoiceSpan>& lastVoiceSpans() const { return spans_; }
     // Offline: the samples of [previous end, simTime) into out (interleaved stereo);
     // the audio thread renders them while this waits.
     void renderTo(double simTime, std::vector<float>& out);
@@ -85,6 +91,7 @@ private:
     int sampleRate_ = 48000;
     std::uint64_t rendered_ = 0, requested_ = 0;
     std::string deviceError_;
+    std::vector<VoiceSpan> spans_;
     std::unique_ptr<Impl> impl_;
 };
 

@@ -52,6 +52,7 @@ BubbleEventRow toRow(const bubbles::BubbleEvent& e) {
     r.amplitude = e.amplitude;
     r.subgrid = (e.flags & bubbles::kSubgrid) != 0;
     r.audible = (e.flags & bubbles::kAudible) != 0;
+    if (const std::uint32_t ended = bubbles::endedBubble(e)) r.ends = ended;
     return r;
 }
 }  // namespace
@@ -75,17 +76,28 @@ void BubblePipeline::update(std::size_t particles, std::vector<BubbleEventRow>& 
             if (k != bubbles::kNoBubble) particleBubble_[i] = std::int32_t(set.bubbles[k].id);
         }
 
+    // Impacts that entrained air someone hears: an audible bubble born at the impact's time
+    // (its bubbles carry it exactly; those above 20 kHz are inaudible).
+    impactTimes_.clear();
+    for (const bubbles::Impact& imp : module_->subgridBubbles().impacts()) {
+        bool audible = false;
+        for (const bubbles::BubbleEvent& e : module_->frameEvents())
+            audible = audible || (e.kind == bubbles::BubbleEventKind::Created && (e.flags & bubbles::kSubgrid) &&
+                                  (e.flags & bubbles::kAudible) && e.time == imp.time);
+        if (imp.spawned > 0 && audible) impactTimes_.push_back(imp.time);
+    }
     for (const bubbles::BubbleEvent& e : module_->frameEvents()) {
         const BubbleEventRow r = toRow(e);
         ++counts_[r.kind];
         rows.push_back(r);
     }
     // The ring is the sim -> audio hand-off of the bubbles module: drain it
-    // every frame into voices (the audio pipeline picks tone or pop).
+    // every frame into voices (the audio pipeline picks tone or pop) and the
+    // releases of the bubbles that ended.
     bubbles::BubbleEvent e;
     std::vector<BubbleEventRow> voices;
     while (module_->ring().pop(e))
-        if (e.flags & bubbles::kAudible) voices.push_back(toRow(e));
+        if ((e.flags & bubbles::kAudible) || bubbles::endedBubble(e)) voices.push_back(toRow(e));
     audio.push(voices);
 #else
     (void)particles, (void)rows, (void)audio;

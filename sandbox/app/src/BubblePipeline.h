@@ -43,12 +43,16 @@ public:
     const std::vector<float>& bubbleCenters() const { return centers_; }
     const std::vector<float>& bubbleRadii() const { return radii_; }
     const std::map<std::string, std::uint64_t>& eventCounts() const { return counts_; }
+    // Times [s] of the last update's drop impacts that entrained air someone hears (an
+    // audible sub-grid bubble born at the impact).
+    const std::vector<double>& impactTimes() const { return impactTimes_; }
     double lastMs() const { return lastMs_; }
 
 private:
     bubbles::BubblePipeline* module_;
     std::vector<float> centers_, radii_;
     std::vector<std::int32_t> particleBubble_;
+    std::vector<double> impactTimes_;
     std::map<std::string, std::uint64_t> counts_;
     double lastMs_ = 0;
 };

@@ -15,6 +15,7 @@
 #endif
 
 #include "AppOptions.h"
+#include "BubblePipeline.h"
 #include "ExitCode.h"
 #include "FrameRenderer.h"
 #include "Interrupt.h"
@@ -23,6 +24,7 @@
 #include "output/BubbleEventCsv.h"
 #include "output/MetricsWriter.h"
 #include "output/Mp4Encoder.h"
+#include "output/SoundReport.h"
 #include "output/OutputDir.h"
 #include "output/OutputError.h"
 #include "output/VtuWriter.h"
@@ -81,13 +83,16 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
     }
 
     std::unique_ptr<WavWriter> wav;
+    std::unique_ptr<SoundAnalyzer> sound;  // sound_report.json
     std::unique_ptr<BubbleEventCsv> csv;
     std::unique_ptr<PvdIndex> pvd;
     std::unique_ptr<FrameRenderer> renderer;
     try {
-        if (oc.wav)
+        if (oc.wav) {
+            sound = std::make_unique<SoundAnalyzer>(runner->audio().sampleRate(), run.frameDt());
             wav = std::make_unique<WavWriter>(out->file("sound.wav"), runner->audio().sampleRate(),
                                               runner->audio().channels());
+        }
         if (oc.bubbleEvents) csv = std::make_unique<BubbleEventCsv>(out->file("bubble_events.csv"));
         if (oc.snapshotsEvery > 0) pvd = std::make_unique<PvdIndex>(out->file("particles.pvd"));
     } catch (const OutputError& e) {
@@ -166,8 +171,16 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
             st.simulationWall += seconds(s1 - s0);
 
             if (wav) {
+                // What the report knows of the simulation: the voices it asked for and the
+                // impacts that entrained air (sound_report.json).
+                for (const AudioPipeline::VoiceSpan& v : runner->audio().lastVoiceSpans())
+                    sound->addVoice(v.start, v.end);
+                if (runner->bubbles())
+                    for (double t : runner->bubbles()->impactTimes()) sound->addImpact(t);
                 runner->audio().renderTo(runner->time(), audio);
                 wav->write(audio);
+                sound->addSamples(audio);
+                sound->setLimiter(runner->audio().limitedFrames());
             }
             if (csv) {
                 for (const BubbleEventRow& r : runner->frameEvents()) csv->add(r);
@@ -215,6 +228,15 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
         if (csv) csv->flush();
     } catch (const std::exception& e) {
         noteOutputError(e);
+    }
+    std::optional<SoundFigures> soundFigures;
+    if (sound) {
+        soundFigures = sound->figures();
+        try {
+            writeJsonFile(out->file("sound_report.json"), sound->report());
+        } catch (const std::exception& e) {
+            noteOutputError(e);
+        }
     }
     renderer.reset();
 
@@ -291,6 +313,15 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
     if (wav)
         summary << "\n  sound.wav            " << double(wav->framesWritten()) / wav->sampleRate()
                 << " s, " << wav->sampleRate() << " Hz, peak " << wav->peak();
+    if (soundFigures) {
+        const SoundFigures& f = *soundFigures;
+        summary << "\n  sound_report.json    ";
+        if (std::isfinite(f.peakDb)) summary << "peak " << f.peakDb << " dBFS";
+        else summary << "silent";
+        if (f.loudnessLufs) summary << ", " << *f.loudnessLufs << " LUFS";
+        summary << ", " << f.impactsHeard << "/" << f.impacts.size() << " impacts heard, "
+                << (f.ok ? "checks pass" : "checks FAIL (see the file)");
+    }
     if (oc.trace) summary << "\n  trace.json           thread trace (ui.perfetto.dev, chrome://tracing)";
     if (oc.metrics) summary << "\n  metrics.json         timings, counts, real-time factor";
     if (csv) summary << "\n  bubble_events.csv    " << csv->rows() << " bubble events";

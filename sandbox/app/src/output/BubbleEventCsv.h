@@ -21,6 +21,7 @@ struct BubbleEventRow {
     double amplitude = 0;       // relative amplitude [-]
     bool subgrid = false;       // a sub-grid (unresolved) bubble
     bool audible = false;       // acoustics says it is heard: a voice is asked for
+    std::int64_t ends = -1;     // the bubble whose ring it ends (burst, absorbed; -1: none)
 };
 
 class BubbleEventCsv {

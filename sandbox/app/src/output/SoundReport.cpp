@@ -77,8 +77,13 @@ SoundAnalyzer::SoundAnalyzer(int sampleRate, double frameDt)
         b.a2 = (1 - alpha) / a0;
         hp_[0][s] = hp_[1][s] = b;
     }
-    clickHalf_ = samplesOf(std::min(kClickHalfWidth, frameDt / 4), sampleRate);
-    halfFrameSamples_ = frameDt * sampleRate / 2;
+    // Phase bins of kClickBin (at least 16 a frame); the windows' half-width kClickHalfWidth,
+    // at most an eighth of the frame.
+    const std::size_t bins = std::max<std::size_t>(16, std::size_t(std::llround(frameDt / kClickBin)));
+    halfBins_ = std::max<std::size_t>(1, std::min(bins / 8, std::size_t(std::llround(kClickHalfWidth / frameDt * double(bins)))));
+    frameSamples_ = frameDt * sampleRate;
+    phaseEnergy_.assign(bins, 0.0);
+    phaseCount_.assign(bins, 0);
 }
 
 SoundAnalyzer::~SoundAnalyzer() = default;
@@ -118,7 +123,10 @@ void SoundAnalyzer::addFrame(float lf, float rf) {
 
     const double mid = (l + r) / 2;
     hopSum_ += mid * mid;
+    hopMax_ = std::max({hopMax_, std::fabs(lf), std::fabs(rf)});
     if (++hopFill_ == hopLen_) {
+        hopPeak_.push_back(hopMax_);
+        hopMax_ = 0;
         const double p = hopSum_ / double(hopLen_);
         const double quietest = *std::min_element(recentHops_.begin(), recentHops_.end());
         const bool spaced = !lastOnsetHop_ || hopIndex_ - *lastOnsetHop_ >= minGapHops_;
@@ -134,14 +142,14 @@ void SoundAnalyzer::addFrame(float lf, float rf) {
 
     const double yl = hp_[0][1].step(hp_[0][0].step(l));
     const double yr = hp_[1][1].step(hp_[1][0].step(r));
-    const auto m = std::int64_t(std::llround(double(n) / halfFrameSamples_));
-    if (m > 0) {  // m = 0 is the file's start, not a frame join
-        const auto c = std::int64_t(std::llround(double(m) * halfFrameSamples_));
-        const auto h = std::int64_t(clickHalf_), s = std::int64_t(n);
-        if (s >= c - h && s < c + h) {
-            clickEnergy_[m & 1] += yl * yl + yr * yr;
-            clickCount_[m & 1] += 2;
-        }
+    if (double(n) >= 0.5 * frameSamples_) {  // the file's start is not a frame join
+        // Bin b holds phases [b, b + 1) / bins of the frame, shifted by half a bin so that
+        // phase 0 (the boundary) is the centre of bin 0.
+        const std::size_t bins = phaseEnergy_.size();
+        const double phase = std::fmod(double(n) / frameSamples_ + 0.5 / double(bins), 1.0);
+        const std::size_t b = std::min(bins - 1, std::size_t(phase * double(bins)));
+        phaseEnergy_[b] += yl * yl + yr * yr;
+        phaseCount_[b] += 2;
     }
 }
 
@@ -149,6 +157,7 @@ void SoundAnalyzer::addImpact(double time) { impacts_.push_back(time); }
 
 void SoundAnalyzer::addVoice(double start, double audibleUntil) {
     if (!(audibleUntil >= 0) || !std::isfinite(start)) return;
+    voiceStarts_.push_back(start);
     const double w = double(windowLen_) / sampleRate_;
     // Windows [i w, (i + 1) w) with start < (i + 1) w and audibleUntil >= i w.
     const auto index = [w](double t) {  // clamped far beyond any run's length
@@ -220,10 +229,17 @@ SoundFigures SoundAnalyzer::figures() const {
 
     f.onsets = onsets_;
 
+    std::vector<double> starts = voiceStarts_;
+    std::sort(starts.begin(), starts.end());
     for (double t : impacts_) {
         SoundFigures::Impact imp;
         imp.time = t;
-        const auto it = std::lower_bound(onsets_.begin(), onsets_.end(), t - kImpactBefore);
+        const auto v = std::lower_bound(starts.begin(), starts.end(), t - kImpactBefore);
+        imp.voiced = v != starts.end() && *v <= t + kImpactAfter;
+        ++(imp.voiced ? f.impactsVoiced : f.impactsUnvoiced);
+        // Heard: an onset from kOnsetMinGap before (the detector cannot resolve two onsets
+        // closer than that: an impact just after another is inside its onset) to 50 ms after.
+        const auto it = std::lower_bound(onsets_.begin(), onsets_.end(), t - std::max(kImpactBefore, kOnsetMinGap));
         if (it != onsets_.end() && *it <= t + kImpactAfter) {
             imp.onset = *it;
             ++f.impactsHeard;
@@ -233,18 +249,59 @@ SoundFigures SoundAnalyzer::figures() const {
             imp.pending = double(frames_) < needed;
             ++(imp.pending ? f.impactsPending : f.impactsMissed);
         }
+        // Peak over the hops that overlap [t - 10 ms, t + 300 ms].
+        const double hop = double(hopLen_) / sampleRate_;
+        const auto h0 = std::int64_t(std::floor(std::max(0.0, t - kImpactBefore) / hop));
+        const auto h1 = std::min<std::int64_t>(std::int64_t(hopPeak_.size()),
+                                               std::int64_t(std::ceil((t + kImpactPeakAfter) / hop)));
+        float pk = 0;
+        for (std::int64_t h = h0; h < h1; ++h) pk = std::max(pk, hopPeak_[std::size_t(h)]);
+        imp.peakDb = pk > 0 ? 20 * std::log10(double(pk)) : -kInf;
         f.impacts.push_back(imp);
     }
-    f.impactsOk = f.impactsMissed == 0;
+    f.impactsOk = f.impactsUnvoiced == 0;
+    std::vector<double> peaks;
+    for (const SoundFigures::Impact& imp : f.impacts)
+        if (std::isfinite(imp.peakDb)) peaks.push_back(imp.peakDb);
+    if (!peaks.empty()) {
+        std::sort(peaks.begin(), peaks.end());
+        const std::size_t n = peaks.size();
+        f.impactPeakMedianDb = n % 2 ? peaks[n / 2] : 0.5 * (peaks[n / 2 - 1] + peaks[n / 2]);
+        f.impactPeakMaxDb = peaks.back();
+    }
 
     f.clickCutoffHz = clickCutoff_;
-    f.clickHalfWidth = double(clickHalf_) / sampleRate_;
-    const double pb = clickCount_[0] ? clickEnergy_[0] / double(clickCount_[0]) : 0;
-    const double pm = clickCount_[1] ? clickEnergy_[1] / double(clickCount_[1]) : 0;
+    const std::size_t bins = phaseEnergy_.size(), hb = halfBins_;
+    f.clickHalfWidth = frameDt_ * (double(hb) + 0.5) / double(bins);
+    // Mean high-passed power of the window of bins [c - hb, c + hb], circular.
+    auto window = [&](std::size_t c) {
+        double e = 0;
+        std::uint64_t k = 0;
+        for (std::size_t j = 0; j <= 2 * hb; ++j) {
+            const std::size_t b = (c + bins - hb + j) % bins;
+            e += phaseEnergy_[b];
+            k += phaseCount_[b];
+        }
+        return k ? e / double(k) : 0.0;
+    };
+    const double pb = window(0);
+    double pmax = 0, psum = 0;
+    std::size_t others = 0;
+    for (std::size_t c = 0; c < bins; ++c) {
+        const std::size_t d = std::min(c, bins - c);  // bins from the boundary
+        if (d < 2 * hb + 1) continue;                 // windows that overlap the boundary's
+        const double p = window(c);
+        pmax = std::max(pmax, p);
+        psum += p;
+        ++others;
+    }
+    const double pmean = others ? psum / double(others) : 0;
     const double floor = dbPower(kClickFloorDb);
     f.clickBoundaryDb = powerDb(pb);
-    f.clickMidDb = powerDb(pm);
-    f.clickRatioDb = 10 * std::log10((pb + floor) / (pm + floor));
+    f.clickOtherMaxDb = powerDb(pmax);
+    f.clickOtherMeanDb = powerDb(pmean);
+    f.clickRatioDb = 10 * std::log10((pb + floor) / (pmax + floor));
+    f.clickMeanRatioDb = 10 * std::log10((pb + floor) / (pmean + floor));
     f.clicksOk = f.clickRatioDb <= kClickMaxDb;
 
     f.limiterFrames = limiterFrames_;
@@ -267,7 +324,9 @@ nlohmann::json SoundAnalyzer::report() const {
         impactList.push_back({{"time", imp.time},
                               {"onset", optionalOrNull(imp.onset)},
                               {"delay", imp.onset ? json(*imp.onset - imp.time) : json(nullptr)},
-                              {"pending", imp.pending}});
+                              {"voiced", imp.voiced},
+                              {"pending", imp.pending},
+                              {"peakDbfs", finiteOrNull(imp.peakDb)}});
     }
 
     return {
@@ -295,17 +354,23 @@ nlohmann::json SoundAnalyzer::report() const {
         {"onsets", {{"count", f.onsets.size()}, {"times", onsetTimes}}},
         {"impacts",
          {{"count", f.impacts.size()},
+          {"impactsVoiced", f.impactsVoiced},
+          {"impactsUnvoiced", f.impactsUnvoiced},
           {"impactsHeard", f.impactsHeard},
           {"impactsMissed", f.impactsMissed},
           {"impactsPending", f.impactsPending},
           {"impactsOk", f.impactsOk},
+          {"peakMedianDbfs", optionalOrNull(f.impactPeakMedianDb)},
+          {"peakMaxDbfs", optionalOrNull(f.impactPeakMaxDb)},
           {"list", impactList}}},
         {"clicks",
          {{"cutoffHz", f.clickCutoffHz},
           {"halfWidth", f.clickHalfWidth},
           {"boundaryDbfs", finiteOrNull(f.clickBoundaryDb)},
-          {"midDbfs", finiteOrNull(f.clickMidDb)},
+          {"otherMaxDbfs", finiteOrNull(f.clickOtherMaxDb)},
+          {"otherMeanDbfs", finiteOrNull(f.clickOtherMeanDb)},
           {"clickRatioDb", f.clickRatioDb},
+          {"meanRatioDb", f.clickMeanRatioDb},
           {"maxDb", kClickMaxDb},
           {"clicksOk", f.clicksOk}}},
         {"limiter", {{"engagedFrames", f.limiterFrames}, {"fraction", f.limiterFraction}}},

@@ -22,24 +22,30 @@
 //     by 60 dB). Anything louder than -60 dBFS there is sound the mixer was
 //     not asked for (a stuck voice, a pop, noise): silenceOk is max <= -60.
 //   - onsets, from the signal alone: an envelope of 5 ms hops (power of the
-//     mid signal (L+R)/2); an onset is a hop >= -50 dBFS and >= 12 dB above
+//     mid signal (L+R)/2); an onset is a hop >= -80 dBFS and >= 12 dB above
 //     the quietest of the previous 30 ms, at least 30 ms after the previous
 //     onset. The onset time is the hop's start (5 ms resolution).
-//   - impacts: each addImpact time is heard when an onset lies in
-//     [t - 10 ms, t + 50 ms]; an impact whose interval has not been fully
-//     rendered yet and has no onset is pending, not missed.
+//   - impacts: each addImpact time is voiced when a voice (addVoice) starts
+//     in [t - 10 ms, t + 50 ms] (impactsOk: all are), and heard when an onset
+//     lies in [t - 30 ms, t + 50 ms] (30 ms: the detector's resolution; in
+//     dense sound, where onsets merge, fewer are heard than voiced); an impact
+//     whose interval has not been fully rendered yet and has no onset is
+//     pending, not missed. Each impact's
+//     peak is the largest |x| of the 5 ms hops in [t - 10 ms, t + 300 ms]
+//     (the plink's level, for scaling a scene's mix), with their median and max.
 //   - clicks: energy above 18 kHz (0.375 x sampleRate below 44.1 kHz; 4th-order
-//     Butterworth high-pass as two RBJ-cookbook biquads, Q = 0.5412 and 1.3066)
-//     in +-1 ms windows centred on the frame boundaries k frameDt against the
-//     same windows centred mid-frame (k + 1/2) frameDt:
-//       clickRatioDb = 10 log10((P_boundary + P_floor) / (P_mid + P_floor)),
-//     P the mean high-passed power in the windows, P_floor that of a
-//     -100 dBFS signal (with equal window lengths this is the ratio of the
-//     energies plus the floor's energy). Voices that start on the frame clock,
-//     or broadband pops placed at frame times, read above 0 dB; onsets spread
-//     over the frame read about 0 dB. clicksOk is a ratio <= 3 dB. The
-//     boundary at t = 0 (the file's start, not a join) is left out, and the
-//     half-width shrinks to frameDt / 4 when frames are shorter than 4 ms.
+//     Butterworth high-pass as two RBJ-cookbook biquads, Q = 0.5412 and 1.3066),
+//     folded onto the frame clock: the high-passed power is summed in bins of
+//     0.25 ms of the phase t mod frameDt (the first half frame, the file's start,
+//     left out). The boundary's energy is that of the +-1 ms window centred on
+//     phase 0; the others are the same windows centred on every phase at least
+//     2 ms from it. clickRatioDb = 10 log10((E_boundary + E_floor) /
+//     (max E_other + E_floor)), E_floor that of a -100 dBFS signal; also the
+//     ratio to the mean of the others. Voices that start on the frame clock, or
+//     broadband pops placed at frame times, make the boundary the loudest phase
+//     by far (over 30 dB); onsets spread over the frame, or real events that
+//     happen to lie near a boundary, do not make it louder than every other
+//     phase. clicksOk is a ratio <= 3 dB.
 //   - limiter: frames (sample frames) the output limiter changed, and their
 //     fraction of all frames.
 //   ok = silenceOk && impactsOk && clicksOk && no clipped sample && |dc| < 1e-3.
@@ -79,17 +85,22 @@ struct SoundFigures {
 
     struct Impact {
         double time = 0;
-        std::optional<double> onset;  // the first onset in [t - 10 ms, t + 50 ms]
+        bool voiced = false;          // a voice starts in [t - 10 ms, t + 50 ms]
+        std::optional<double> onset;  // the first onset in [t - 30 ms, t + 50 ms]
         bool pending = false;         // no onset yet, interval not fully rendered
+        double peakDb = 0;            // peak in [t - 10 ms, t + 300 ms] [dBFS] (-inf: silent)
     };
     std::vector<Impact> impacts;  // in the order they were added
+    std::size_t impactsVoiced = 0, impactsUnvoiced = 0;
     std::size_t impactsHeard = 0, impactsMissed = 0, impactsPending = 0;
-    bool impactsOk = true;
+    bool impactsOk = true;  // every impact voiced
+    std::optional<double> impactPeakMedianDb, impactPeakMaxDb;  // over the impacts [dBFS]
 
     double clickCutoffHz = 0;
     double clickHalfWidth = 0;    // [s]
-    double clickBoundaryDb = 0, clickMidDb = 0;  // mean high-passed power [dBFS]
-    double clickRatioDb = 0;
+    double clickBoundaryDb = 0, clickOtherMaxDb = 0, clickOtherMeanDb = 0;  // mean high-passed power in the windows [dBFS]
+    double clickRatioDb = 0;      // boundary against the loudest other phase
+    double clickMeanRatioDb = 0;  // boundary against the mean of the others
     bool clicksOk = true;
 
     std::uint64_t limiterFrames = 0;
@@ -128,9 +139,9 @@ public:
     // Fixed parameters of the measures (see the header comment).
     static constexpr double kWindow = 0.100, kSilentMaxDb = -60;
     static constexpr double kHop = 0.005, kOnsetLookback = 0.030, kOnsetMinGap = 0.030;
-    static constexpr double kOnsetMinDb = -50, kOnsetRiseDb = 12;
-    static constexpr double kImpactBefore = 0.010, kImpactAfter = 0.050;
-    static constexpr double kClickHalfWidth = 0.001, kClickFloorDb = -100, kClickMaxDb = 3;
+    static constexpr double kOnsetMinDb = -80, kOnsetRiseDb = 12;
+    static constexpr double kImpactBefore = 0.010, kImpactAfter = 0.050, kImpactPeakAfter = 0.300;
+    static constexpr double kClickHalfWidth = 0.001, kClickBin = 0.00025, kClickFloorDb = -100, kClickMaxDb = 3;
     static constexpr double kClipLevel = 32767.0 / 32768.0, kDcMax = 1e-3;
     static constexpr std::size_t kListCap = 1000;  // listed onsets / impacts in the JSON
 
@@ -170,17 +181,20 @@ private:
     double hopSum_ = 0;
     std::uint64_t hopFill_ = 0, hopIndex_ = 0;
     std::vector<double> recentHops_;  // ring of the last lookbackHops_ hop powers
+    std::vector<float> hopPeak_;      // max |x| of each finished hop (impact peaks)
+    float hopMax_ = 0;
     std::optional<std::uint64_t> lastOnsetHop_;
     std::vector<double> onsets_;
     std::vector<double> impacts_;
+    std::vector<double> voiceStarts_;  // every addVoice start [s]
 
-    // Clicks: per channel two high-pass sections; boundary (0) and mid (1) windows.
+    // Clicks: per channel two high-pass sections; high-passed energy and sample count per phase bin.
     double clickCutoff_;
     Biquad hp_[2][2];
-    std::uint64_t clickHalf_;
-    double halfFrameSamples_;
-    double clickEnergy_[2] = {0, 0};
-    std::uint64_t clickCount_[2] = {0, 0};  // channel samples in each kind of window
+    std::size_t halfBins_;                 // bins in a window's half-width
+    double frameSamples_;                  // frameDt x sampleRate
+    std::vector<double> phaseEnergy_;      // per 0.25 ms bin of the frame phase
+    std::vector<std::uint64_t> phaseCount_;
 
     std::uint64_t limiterFrames_ = 0;
 };

@@ -24,6 +24,7 @@ struct LimiterConfig {
     float threshold = 0.5f;  // [-] bus level above which the gain rides down
     float ceiling = 0.98f;   // [-] the soft clipper's asymptote; |output| < ceiling always
     float release = 0.25f;   // [s] gain recovery time constant
+    float dcBlock = 5.0f;    // [Hz] corner of the DC blocker before the limiter (0: none)
 };
 
 struct PopFile {

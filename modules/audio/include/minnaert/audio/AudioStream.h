@@ -109,7 +109,7 @@ private:
     std::atomic<std::uint64_t> pushed_{0}, dropped_{0};
     // Audio-side mirrors, written at the end of each callback.
     std::atomic<std::uint64_t> callbacks_{0}, frames_{0}, underruns_{0}, overruns_{0}, reanchors_{0}, corrections_{0};
-    std::atomic<std::uint64_t> started_{0}, stolen_{0}, culled_{0}, ended_{0}, late_{0}, pendingFull_{0}, hardCuts_{0},
+    std::atomic<std::uint64_t> started_{0}, stolen_{0}, culled_{0}, ended_{0}, late_{0}, pendingFull_{0}, hardCuts_{0}, released_{0},
         limited_{0};
     std::atomic<std::uint32_t> active_{0}, peakActive_{0};
     std::atomic<double> cbLast_{0}, cbMean_{0}, cbMax_{0}, period_{0};

@@ -22,7 +22,9 @@
 //    takes a free voice, or steals the quietest (if quieter than the newcomer)
 //    which then fades out over stealFadeTime in a fade slot;
 //  - events wait in a fixed-capacity min-heap until their start sample and
-//    start sample-exactly inside a block.
+//    start sample-exactly inside a block; a release event (kVoiceRelease) fades
+//    out the voices of its bubble from the start of its block (a scan of the
+//    sounding voices: bounded work per event).
 // Rejected: a complex-rotation oscillator per voice (faster, but no wave table
 // for pops), and splitting blocks at every event start (slower at 4k voices).
 //
@@ -49,6 +51,7 @@ struct MixerStats {
     std::uint64_t late = 0;         // events whose start sample had passed (started at the block start)
     std::uint64_t pendingFull = 0;  // events dropped because the pending queue was full
     std::uint64_t hardCuts = 0;     // fading voices cut short (every fade slot busy)
+    std::uint64_t released = 0;     // voices faded out by a release event (their bubble ended)
     std::uint64_t limitedFrames = 0;  // output frames the limiter changed (Limiter::limitedFrames)
     std::uint32_t active = 0;       // voices sounding now, fading ones included
     std::uint32_t peakActive = 0;
@@ -132,6 +135,7 @@ private:
     std::vector<std::uint32_t> tableLength_;
     std::vector<float> amp_;
     std::vector<Vec3f> where_;
+    std::vector<std::uint32_t> bubble_;      // the voice's bubble (release events)
 
     std::vector<Pending> heap_;
     std::size_t pendingSize_ = 0;

@@ -19,6 +19,13 @@ namespace mn::audio {
 // one-shot pop tables in the WaveBank's order.
 inline constexpr std::uint8_t kToneWaveform = 0;
 
+// VoiceEvent::flags.
+enum VoiceFlags : std::uint8_t {
+    // Not a new voice: at `time`, every voice of `bubbleId` fades out (over
+    // stealFadeTime): the bubble burst or was absorbed, so its ring stops.
+    kVoiceRelease = 1,
+};
+
 struct VoiceEvent {
     double time = 0;             // [s] simulation time of the voice's first sample
     float frequency = 0;         // [Hz] tone: resonance f0; pop: playback pitch (0 = the table's own)
@@ -26,9 +33,10 @@ struct VoiceEvent {
     float glide = 0;             // [-] van den Doel's xi (about 0.1 for a rising bubble)
     float amplitude = 0;         // [-] peak amplitude at 1 m (before distance and pan)
     Vec3f position{};            // [m] world position of the source
-    std::uint32_t bubbleId = 0;  // for tracing only
+    std::uint32_t bubbleId = 0;  // the bubble the voice belongs to (0: none; a release ends its voices)
     std::uint8_t waveform = kToneWaveform;
-    std::uint8_t pad[3]{};
+    std::uint8_t flags = 0;      // VoiceFlags
+    std::uint8_t pad[2]{};
     std::int64_t pushTimeNs = 0;  // steady clock at push (AudioStream::push sets it); latency measurement
 };
 static_assert(std::is_trivially_copyable_v<VoiceEvent>);

@@ -23,6 +23,7 @@ enum BubbleEventFlags : std::uint8_t {
     kAtSurface = 2,  // popped at the free surface (otherwise it vanished under water)
     kAudible = 4,    // acoustics says someone hears it (inside 20 Hz-20 kHz, loud enough)
     kInitial = 8,    // Created: there from the first frame (the scene's initial air), not born
+    kHandedOver = 16,  // Popped (vanished): the resolved model handed it to the sub-grid one; it lives on
 };
 
 struct BubbleEvent {
@@ -45,5 +46,18 @@ struct BubbleEvent {
 static_assert(std::is_trivially_copyable_v<BubbleEvent>);
 
 const char* kindName(BubbleEventKind kind);
+
+// The bubble whose ring this event ends (0: none): a bubble that burst at the
+// surface stops breathing, so does a resolved one that vanished without being
+// handed over (its void opened and the air escaped: it burst where a wave
+// reached it), and one absorbed by a merge. One handed over to the sub-grid
+// model lives on, and a sub-grid bubble at the end of its lifetime dissolves:
+// their rings decay on.
+inline std::uint32_t endedBubble(const BubbleEvent& e) {
+    if (e.kind == BubbleEventKind::Merged) return e.otherId;
+    if (e.kind != BubbleEventKind::Popped) return 0;
+    if (e.flags & kAtSurface) return e.bubbleId;
+    return (e.flags & (kSubgrid | kHandedOver)) ? 0 : e.bubbleId;
+}
 
 }  // namespace mn::bubbles

@@ -8,7 +8,9 @@
 //   for (const auto& e : p.frameEvents()) ...;   // this frame's events (with acoustics)
 //   // audio thread: BubbleEvent e; while (p.ring().pop(e)) ...
 //
-// The simulation never waits on audio: a full ring drops the event and counts it.
+// The ring gets the audible events and those that end a bubble (endedBubble():
+// the host stops that bubble's ring). The simulation never waits on audio: a
+// full ring drops the event and counts it.
 // Thread safety: stages from one thread at a time (they run parallel loops
 // themselves); ring() has one producer (the stages) and one consumer.
 #include <cstdint>
@@ -30,7 +32,7 @@ namespace mn::bubbles {
 struct PipelineStats {
     std::uint64_t events = 0;        // all events made
     std::uint64_t pushed = 0;        // into the ring
-    std::uint64_t culled = 0;        // not audible, not pushed
+    std::uint64_t culled = 0;        // not audible and ending no bubble: not pushed
     std::uint64_t ringFull = 0;      // dropped because the consumer lags
 };
 

@@ -26,8 +26,9 @@
 // maxLifetime. They produce Created and Popped events (flag kSubgrid) like
 // resolved bubbles; ids have the top bit set so they never collide.
 // Event times lie inside the frame that found them: an impact's bubbles at the
-// drop's estimated contact time (its lowest particle reaching the body's
-// surface under it at its last speed), a splash's at uniform random times over the frame (a Poisson
+// drop's estimated contact time (its lowest particle, falling freely from its
+// last speed, coming within a spacing of the body's top particle under it; up
+// to a frame after this one, since the components join a cell before contact), a splash's at uniform random times over the frame (a Poisson
 // process), a pop where the bubble's depth, linear over the frame, met its radius.
 //
 // Deterministic: serial passes in ascending cell/particle order with one
