@@ -22,30 +22,26 @@ float Limiter::softClip(float x) const {
 
 void Limiter::process(float* s, int frames) {
     std::uint64_t changed = 0;
-    if (dcR_ > 0) {
-        for (int i = 0; i < frames; ++i) {
-            bool bad = false;
-            for (int ch = 0; ch < 2; ++ch) {
-                const float in = s[2 * i + ch];
-                bad |= !std::isfinite(in);
-                const float x = std::isfinite(in) ? in : 0.0f;
-                float y = x - dcX_[ch] + dcR_ * dcY_[ch];
-                if (std::abs(y) < 1e-20f) y = 0.0f;  // no denormals after a long silence
-                dcX_[ch] = x;
-                dcY_[ch] = y;
-                s[2 * i + ch] = y;
-            }
-            changed += bad ? 1 : 0;  // (not seen by the stages below any more)
-        }
-    }
+    // DC blocker (Limiter.h), on a sample already made finite.
+    const auto block = [this](float x, int ch) {
+        float y = x - dcX_[ch] + dcR_ * dcY_[ch];
+        if (std::abs(y) < 1e-20f) y = 0.0f;  // no denormals after a long silence
+        dcX_[ch] = x;
+        dcY_[ch] = y;
+        return y;
+    };
+    const bool dc = dcR_ > 0;
     if (!config_.enabled) {
         // Still never exceed full scale: hard clip as the last resort.
         for (int i = 0; i < frames; ++i) {
             bool clipped = false;
             for (int ch = 0; ch < 2; ++ch) {
                 float& x = s[2 * i + ch];
-                const float y = std::isfinite(x) ? std::clamp(x, -1.0f, 1.0f) : 0.0f;
-                clipped |= !(y == x);  // NaN compares unequal: counted
+                const bool finite = std::isfinite(x);
+                float v = finite ? x : 0.0f;
+                if (dc) v = block(v, ch);
+                const float y = std::clamp(v, -1.0f, 1.0f);
+                clipped |= !finite || !(y == v);
                 x = y;
             }
             changed += clipped ? 1 : 0;
@@ -59,6 +55,10 @@ void Limiter::process(float* s, int frames) {
         const bool bad = !std::isfinite(l) || !std::isfinite(r);
         if (!std::isfinite(l)) l = 0.0f;
         if (!std::isfinite(r)) r = 0.0f;
+        if (dc) {
+            l = block(l, 0);
+            r = block(r, 1);
+        }
         const float peak = std::max(std::abs(l), std::abs(r));
         const float coef = peak > level_ ? attackCoef_ : releaseCoef_;
         level_ = peak + coef * (level_ - peak);
