@@ -485,6 +485,8 @@ void Simulation::stageIntegrate(JobSystem& jobs, float dt) {
     diag_.lost = acc.lost;
     diag_.solverIterations = solver_->stats().iterations;
     diag_.divergenceIterations = solver_->stats().divergenceIterations;
+    diag_.solverIterationsTotal += std::uint64_t(std::max(diag_.solverIterations, 0));
+    diag_.divergenceIterationsTotal += std::uint64_t(std::max(diag_.divergenceIterations, 0));
     diag_.solverDensityError = solver_->stats().densityError;
     times_.integrate += msSince(t0);
     ++times_.steps;

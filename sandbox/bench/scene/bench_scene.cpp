@@ -11,8 +11,9 @@
 //   --liquid-only the scene without its air
 //   --full        with sound and surface extraction (the figure the two-phase issue asks)
 // Columns: real-time factor (simulated s / wall s of the loop), steps per simulated second, ms
-// per step (the loop's wall time over its steps), each step system's mean ms, and per frame the
-// bubbles, sound and surface ms.
+// per step (the loop's wall time over its steps), the pressure solver's mean updates per step
+// (density solve + divergence solve), each step system's mean ms, and per frame the bubbles,
+// sound and surface ms.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -42,6 +43,7 @@ struct Row {
     std::string scene, solver, config;
     std::size_t liquid = 0, airMax = 0, boundary = 0;
     std::uint64_t steps = 0;
+    double densityIt = 0, divergenceIt = 0;  // mean solver updates per step
     double simulated = 0, wall = 0;
     double soundMs = 0, surfaceMs = 0, bubblesMs = 0;  // per frame
     std::map<std::string, double> stageMs;              // mean per step
@@ -94,6 +96,9 @@ Row run(const std::string& file, const std::string& solver, bool liquidOnly, boo
     sph::Simulation& sim = *runner.simulation();
     r.liquid = sim.diagnostics().phaseCount[sph::kLiquid];
     r.boundary = sim.container().boundary().size();
+    const std::uint64_t simSteps = std::max<std::uint64_t>(sim.diagnostics().step, 1);
+    r.densityIt = double(sim.diagnostics().solverIterationsTotal) / double(simSteps);
+    r.divergenceIt = double(sim.diagnostics().divergenceIterationsTotal) / double(simSteps);
     double bubbles = 0;
     for (const auto& e : runner.engine().timings().entries()) {
         r.stageMs[e.name] = e.meanMs();
@@ -128,18 +133,18 @@ int main(int argc, char** argv) {
     if (solvers.empty()) solvers.push_back("scene");
 
     std::vector<Row> rows;
-    std::printf("%-34s %-6s %-22s %6s %5s %6s %6s %7s %7s %8s  %s\n", "scene", "solver", "config", "liquid", "air",
-                "bound.", "rtf", "steps/s", "ms/step", "surf ms", "stage ms per step (grid density forces divergence pressure integrate air)");
+    std::printf("%-34s %-6s %-22s %6s %5s %6s %6s %7s %7s %7s %8s  %s\n", "scene", "solver", "config", "liquid", "air",
+                "bound.", "rtf", "steps/s", "ms/step", "it/step", "surf ms", "stage ms per step (grid density forces divergence pressure integrate air)");
     for (const std::string& s : scenes)
         for (const std::string& solver : solvers) {
             try {
                 const Row r = run(s, solver, liquidOnly, full, duration, threads);
                 rows.push_back(r);
                 auto st = [&](const char* k) { auto it = r.stageMs.find(k); return it == r.stageMs.end() ? 0.0 : it->second; };
-                std::printf("%-34s %-6s %-22s %6zu %5zu %6zu %6.3f %7.0f %7.2f %8.2f  %.2f %.2f %.2f %.2f %.2f %.2f %.2f\n",
+                std::printf("%-34s %-6s %-22s %6zu %5zu %6zu %6.3f %7.0f %7.2f %3.1f+%3.1f %8.2f  %.2f %.2f %.2f %.2f %.2f %.2f %.2f\n",
                             r.scene.c_str(), r.solver.c_str(), r.config.c_str(), r.liquid, r.airMax, r.boundary,
                             r.simulated / r.wall, double(r.steps) / r.simulated, 1e3 * r.wall / double(r.steps),
-                            r.surfaceMs, st("sph.grid"), st("sph.density"), st("sph.forces"), st("sph.divergence"),
+                            r.densityIt, r.divergenceIt, r.surfaceMs, st("sph.grid"), st("sph.density"), st("sph.forces"), st("sph.divergence"),
                             st("sph.pressure"), st("sph.integrate"), st("twophase.afterStep"));
                 std::fflush(stdout);
             } catch (const std::exception& e) {
@@ -152,13 +157,13 @@ int main(int argc, char** argv) {
                                             : std::filesystem::path(csv).parent_path());
     std::ofstream out(csv);
     out << "scene,solver,config,threads,liquid,air_max,boundary,steps,simulated_s,wall_s,real_time_factor,"
-           "steps_per_simulated_s,ms_per_step";
+           "steps_per_simulated_s,ms_per_step,density_iterations_per_step,divergence_iterations_per_step";
     for (const char* k : kStages) out << "," << k << "_ms";
     out << ",bubbles_ms_per_frame,sound_ms_per_frame,surface_ms_per_frame\n";
     for (const Row& r : rows) {
         out << '"' << r.scene << "\"," << r.solver << "," << r.config << "," << threads << "," << r.liquid << ","
             << r.airMax << "," << r.boundary << "," << r.steps << "," << r.simulated << "," << r.wall << ","
-            << r.simulated / r.wall << "," << double(r.steps) / r.simulated << "," << 1e3 * r.wall / double(r.steps);
+            << r.simulated / r.wall << "," << double(r.steps) / r.simulated << "," << 1e3 * r.wall / double(r.steps) << "," << r.densityIt << "," << r.divergenceIt;
         for (const char* k : kStages) {
             auto it = r.stageMs.find(k);
             out << "," << (it == r.stageMs.end() ? 0.0 : it->second);

@@ -20,6 +20,8 @@ struct Diagnostics {
     float solverDensityError = 0;  // DFSPH: final predicted average density error
     int solverIterations = 0;
     int divergenceIterations = 0;
+    std::uint64_t solverIterationsTotal = 0;      // summed over every step so far
+    std::uint64_t divergenceIterationsTotal = 0;  // likewise
     double kineticEnergy = 0;      // sum 1/2 m v^2 [J]
     float maxSpeed = 0;            // [m/s]
     std::size_t count = 0;
