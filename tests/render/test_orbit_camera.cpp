@@ -1,4 +1,5 @@
 // Orbit camera math: eye placement, view/projection conventions, framing.
+#include <algorithm>
 #include <cmath>
 
 #include <doctest/doctest.h>
@@ -87,12 +88,13 @@ TEST_CASE("orbit camera: pitch is clamped, yaw wraps, zoom and pan") {
     CHECK(dot(cam.target() - before, cam.forward()) == doctest::Approx(0.0f).epsilon(1e-5));
 }
 
-TEST_CASE("orbit camera: frame() keeps all corners of the box inside the picture") {
+TEST_CASE("orbit camera: frame() keeps all corners of the box inside the picture, and fills it") {
     for (float aspect : {0.5f, 1.0f, 16.0f / 9.0f}) {
         OrbitCamera cam({.yaw = 0.8f, .pitch = 0.5f});
         const Vec3f lo{-0.3f, 0.0f, -0.1f}, hi{0.5f, 0.4f, 0.2f};
         cam.frame(lo, hi, aspect);
         const int h = 400, w = int(400 * aspect);
+        float minX = 1e9f, maxX = -1e9f, minY = 1e9f, maxY = -1e9f;
         for (int i = 0; i < 8; ++i) {
             const Vec3f p{(i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z};
             Eigen::Vector3f px;
@@ -103,6 +105,12 @@ TEST_CASE("orbit camera: frame() keeps all corners of the box inside the picture
             CHECK(px.y() <= h);
             CHECK(px.z() > -1);
             CHECK(px.z() < 1);
+            minX = std::min(minX, px.x()); maxX = std::max(maxX, px.x());
+            minY = std::min(minY, px.y()); maxY = std::max(maxY, px.y());
         }
+        // Tight: the box spans at least 90 % of the picture's width or height (a bounding-
+        // sphere fit leaves it at 60-70 %).
+        MESSAGE("aspect " << aspect << ": box spans " << (maxX - minX) / w << " of the width, " << (maxY - minY) / h << " of the height");
+        CHECK(std::max((maxX - minX) / float(w), (maxY - minY) / float(h)) >= 0.9f);
     }
 }

@@ -186,19 +186,31 @@ Image HeadlessContext::capture() {
 // --- WindowContext ---
 
 WindowContext::WindowContext(const std::string& title, int width, int height, int samples, bool vsync) {
-    if (width <= 0 || height <= 0) throw RenderError("WindowContext: size must be positive");
     initVideo(false);
     setCoreAttributes();
     const Uint32 flags = SDL_WINDOW_OPENGL | SDL_WINDOW_SHOWN | SDL_WINDOW_RESIZABLE | SDL_WINDOW_ALLOW_HIGHDPI;
+    int x = SDL_WINDOWPOS_CENTERED, y = SDL_WINDOWPOS_CENTERED;
+    if (width <= 0 || height <= 0) {
+        SDL_Rect area{};
+        if (SDL_GetDisplayUsableBounds(0, &area) != 0 || area.w <= 0 || area.h <= 0) {
+            std::string msg = std::string("WindowContext: no display size to fill: ") + SDL_GetError();
+            SDL_QuitSubSystem(SDL_INIT_VIDEO);
+            throw RenderError(msg);
+        }
+        x = area.x;
+        y = area.y;
+        width = area.w;
+        height = area.h;
+    }
     if (samples > 1) {
         SDL_GL_SetAttribute(SDL_GL_MULTISAMPLEBUFFERS, 1);
         SDL_GL_SetAttribute(SDL_GL_MULTISAMPLESAMPLES, samples);
     }
-    window_ = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width, height, flags);
+    window_ = SDL_CreateWindow(title.c_str(), x, y, width, height, flags);
     if (!window_ && samples > 1) {  // no multisampled visual: go without
         SDL_GL_SetAttribute(SDL_GL_MULTISAMPLEBUFFERS, 0);
         SDL_GL_SetAttribute(SDL_GL_MULTISAMPLESAMPLES, 0);
-        window_ = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width, height, flags);
+        window_ = SDL_CreateWindow(title.c_str(), x, y, width, height, flags);
     }
     if (!window_) {
         std::string msg = std::string("cannot create an SDL window: ") + SDL_GetError();

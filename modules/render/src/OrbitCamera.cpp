@@ -46,13 +46,40 @@ Vec3f OrbitCamera::right() const { return normalized(cross(forward(), Vec3f{0, 1
 Vec3f OrbitCamera::up() const { return cross(right(), forward()); }
 
 void OrbitCamera::frame(Vec3f boxMin, Vec3f boxMax, float aspect) {
+    // Looking at the box's centre from the current yaw and pitch, the nearest distance at
+    // which every corner lies inside the view cone, with a margin of 4 % of the picture on
+    // each side: corner p (from the target) is seen at depth d + p.f, so it needs
+    // |p.r| <= (d + p.f) tan(halfX) and |p.u| <= (d + p.f) tan(halfY).
+    // Then the target moves in the view plane so that the box's picture is centred (a
+    // box's centre is not the centre of its perspective picture), and again.
     config_.target = (boxMin + boxMax) * 0.5f;
+    const float margin = 0.92f;
+    const float tanY = std::tan(0.5f * config_.fovY) * margin;
+    const float tanX = std::tan(0.5f * config_.fovY) * std::max(aspect, 1e-3f) * margin;
+    const Vec3f f = forward(), r = right(), u = up();
+    float d = 0;
+    for (int pass = 0; pass < 4; ++pass) {
+        d = 0;
+        for (int i = 0; i < 8; ++i) {
+            const Vec3f c{(i & 1) ? boxMax.x : boxMin.x, (i & 2) ? boxMax.y : boxMin.y, (i & 4) ? boxMax.z : boxMin.z};
+            const Vec3f p = c - config_.target;
+            d = std::max({d, std::abs(dot(p, r)) / tanX - dot(p, f), std::abs(dot(p, u)) / tanY - dot(p, f)});
+        }
+        if (pass == 3) break;
+        float x0 = 1e30f, x1 = -1e30f, y0 = 1e30f, y1 = -1e30f;
+        for (int i = 0; i < 8; ++i) {
+            const Vec3f c{(i & 1) ? boxMax.x : boxMin.x, (i & 2) ? boxMax.y : boxMin.y, (i & 4) ? boxMax.z : boxMin.z};
+            const Vec3f p = c - config_.target;
+            const float depth = std::max(d + dot(p, f), 1e-6f);
+            x0 = std::min(x0, dot(p, r) / depth);
+            x1 = std::max(x1, dot(p, r) / depth);
+            y0 = std::min(y0, dot(p, u) / depth);
+            y1 = std::max(y1, dot(p, u) / depth);
+        }
+        config_.target += (r * (0.5f * (x0 + x1)) + u * (0.5f * (y0 + y1))) * d;
+    }
     const float radius = 0.5f * length(boxMax - boxMin);
-    const float halfY = 0.5f * config_.fovY;
-    const float halfX = std::atan(std::tan(halfY) * std::max(aspect, 1e-3f));
-    const float half = std::min(halfX, halfY);
-    // The bounding sphere is tangent to the narrower half-angle cone.
-    setDistance(radius / std::sin(half));
+    setDistance(d);  // every corner in front of the eye, so the eye is outside the box
     config_.nearPlane = std::max(1e-4f, 0.01f * config_.distance);
     config_.farPlane = std::max(config_.farPlane, 10.0f * (config_.distance + radius));
 }

@@ -36,7 +36,8 @@ RenderConfig readRenderConfig(mn::ConfigReader& scene) {
     k.nearPlane = float(cam.number("near", k.nearPlane, {.min = 1e-5, .max = 1e3, .exclusiveMin = true}));
     k.farPlane = float(cam.number("far", k.farPlane, {.min = 1e-3, .max = 1e6}));
     if (!(k.farPlane > k.nearPlane)) cam.fail("far", "must be greater than near");
-    c.autoCamera = cam.boolean("auto", c.autoCamera);
+    // Framed on the scene (container and drops) unless the scene places the camera itself.
+    c.autoCamera = cam.boolean("auto", !(cam.has("target") || cam.has("distance")));
     cam.finish();
 
     ConfigReader env = r.object("environment");

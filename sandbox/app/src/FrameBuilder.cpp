@@ -1,6 +1,8 @@
 #include "FrameBuilder.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include <minnaert/engine/Trace.h>
 
@@ -68,6 +70,13 @@ void FrameBuilder::bounds(Vec3f& lo, Vec3f& hi) const {
     }
     lo = lo + c.position;
     hi = hi + c.position;
+    // Drops that start above the container are in the picture too.
+    for (const sph::Drop& d : impl_->scene->modules.sph.drops) {
+        const Vec3f r{d.radius, d.radius, d.radius};
+        const Vec3f a = d.center - r, b = d.center + r;
+        lo = {std::min(lo.x, a.x), std::min(lo.y, a.y), std::min(lo.z, a.z)};
+        hi = {std::max(hi.x, b.x), std::max(hi.y, b.y), std::max(hi.z, b.z)};
+    }
 #endif
 }
 

@@ -27,7 +27,8 @@ public:
     FrameBuilder(const FrameBuilder&) = delete;
     FrameBuilder& operator=(const FrameBuilder&) = delete;
 
-    // World bounds of the container at rest (for framing the camera).
+    // World bounds of the container at rest and the drops' starting spheres (for framing
+    // the camera).
     void bounds(Vec3f& lo, Vec3f& hi) const;
     double lastSurfaceMs() const { return surfaceMs_; }
     std::size_t triangles() const;

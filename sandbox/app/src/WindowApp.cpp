@@ -74,8 +74,9 @@ public:
 
     int run() {
         render::RenderConfig rc = scene_.modules.render;
-        context_ = std::make_unique<render::WindowContext>("Minnaert - " + scene_.run.name, rc.width,
-                                                           rc.height, rc.samples, true);
+        // The window fills the display's usable area (render.width/height size the
+        // headless frames); the camera's aspect follows the window.
+        context_ = std::make_unique<render::WindowContext>("Minnaert - " + scene_.run.name, 0, 0, rc.samples, true);
         IMGUI_CHECKVERSION();
         ImGui::CreateContext();
         ImGui::GetIO().IniFilename = nullptr;

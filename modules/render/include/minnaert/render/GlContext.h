@@ -68,6 +68,8 @@ private:
 
 class WindowContext final : public RenderContext {
 public:
+    // width, height <= 0: the display's usable area (the window fills the screen, the 3D view
+    // fills the window).
     WindowContext(const std::string& title, int width, int height, int samples = 4, bool vsync = true);
     ~WindowContext() override;
     WindowContext(const WindowContext&) = delete;

@@ -48,8 +48,9 @@ public:
     void orbit(float deltaYaw, float deltaPitch);
     void zoom(float factor);
     void pan(float rightFraction, float upFraction);
-    // Moves target to the box centre and sets the distance so the box's bounding
-    // sphere fits the vertical and horizontal field of view at this aspect ratio.
+    // Moves target to the box centre and sets the nearest distance (yaw and pitch kept)
+    // at which all eight corners of the box are in the picture at this aspect ratio,
+    // with a margin of 4 % of the picture on each side.
     void frame(Vec3f boxMin, Vec3f boxMax, float aspect);
 
     Eigen::Matrix4f view() const;

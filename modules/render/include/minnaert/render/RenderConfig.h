@@ -52,7 +52,9 @@ struct RenderConfig {
     bool drawBubbles = true;
     bool drawContainer = true;
     OrbitCamera::Config camera;
-    bool autoCamera = false;  // the caller frames the container bounds (OrbitCamera::frame)
+    // The caller frames the scene's bounds (OrbitCamera::frame); readRenderConfig sets it
+    // unless the scene gives camera.target or camera.distance (or camera.auto).
+    bool autoCamera = false;
     EnvironmentConfig environment;
     WaterConfig water;
     std::string shaderDir;  // empty: search (see ShaderLibrary)
