@@ -7,5 +7,6 @@ mn_add_module(surface
     src/MarchingCubesTables.cpp
     src/MeshExport.cpp
     src/MeshMeasures.cpp
+    src/MeshSmoothing.cpp
     src/SurfaceExtractor.cpp
     src/SurfaceSettings.cpp)

@@ -12,6 +12,7 @@
 
 #include "AppOptions.h"
 #include "ChildProcess.h"
+#include "FrameBuilder.h"
 #include "OutputChecks.h"
 #include "Scene.h"
 #include "SceneRunner.h"
@@ -193,3 +194,56 @@ TEST_CASE("a drop sounds like one: silence before the touch, a plink near -12 dB
     CHECK(std::abs(rep["dcOffset"]["maxAbs"].get<double>()) < 1e-3);
     CHECK(rep["ok"] == true);
 }
+
+#if MN_HAVE_RENDER && MN_HAVE_SURFACE
+namespace {
+// Area-weighted mean angle [deg] between the shading normal (the mean of a triangle's vertex
+// normals) and the vertical, over the upward free surface at least 3 spacings from the wall
+// and within 3 spacings of the top.
+double restingSurfaceAngle(const render::MeshView& m, const Scene& scene) {
+    const auto& c = scene.modules.sph.container;
+    const float s = scene.modules.sph.spacing;
+    float top = -1e30f;
+    for (const Vec3f& p : m.positions) top = std::max(top, p.y);
+    double area = 0, sum = 0;
+    for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+        const Vec3f a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], d = m.positions[m.indices[t + 2]];
+        const Vec3f cr = cross(b - a, d - a);
+        const float A = 0.5f * length(cr);
+        if (!(A > 0) || cr.y < length(cr) * 0.5f) continue;
+        const Vec3f ctr = (a + b + d) * (1.0f / 3.0f) - c.position;
+        const float wall = c.shape == sph::ContainerShape::Box
+                               ? std::min(0.5f * c.size.x - std::abs(ctr.x), 0.5f * c.size.z - std::abs(ctr.z))
+                               : c.radius - std::sqrt(ctr.x * ctr.x + ctr.z * ctr.z);
+        if (wall < 3 * s || ctr.y + c.position.y < top - 3 * s) continue;
+        const Vec3f n = normalized(m.normals[m.indices[t]] + m.normals[m.indices[t + 1]] + m.normals[m.indices[t + 2]]);
+        area += A;
+        sum += A * std::acos(std::clamp(double(n.y), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+    }
+    return area > 0 ? sum / area : 180.0;
+}
+}  // namespace
+
+TEST_CASE("a resting pool's surface is smooth: the normals within 3 degrees of the vertical on average") {
+    // The refraction of the floor through the surface breaks into cells when its normals
+    // are noisy; a calm pool's surface must read as flat water.
+    for (const char* name : {"default", "drop_into_pool"}) {
+        Scene scene = load(name);
+        scene.modules.sph.drops.clear();
+        SceneRunner runner(scene, AudioPipeline::Mode::None);
+        FrameBuilder frame(scene);
+        while (runner.time() < 1.0 - 1e-9) runner.advanceFrame();
+        const double smooth = restingSurfaceAngle(
+            frame.build(runner, render::ViewMode::Surface, render::ParticleColoring::Phase, false).surface, scene);
+        Scene rawScene = scene;
+        rawScene.modules.surface.smoothing = 0;
+        FrameBuilder rawFrame(rawScene);
+        const double raw = restingSurfaceAngle(
+            rawFrame.build(runner, render::ViewMode::Surface, render::ParticleColoring::Phase, false).surface, scene);
+        MESSAGE(std::string(name) << " at rest, 1 s: mean angle of the surface normals to the vertical " << smooth
+                     << " deg (Marching Cubes mesh unsmoothed: " << raw << " deg)");
+        CHECK(smooth <= 3.0);
+        CHECK(smooth < raw);  // the smoothing does flatten it
+    }
+}
+#endif

@@ -4,6 +4,7 @@ mn_add_test(test_surface
     ParticleSurfaceTest.cpp
     SurfaceConfigTest.cpp
     MeshExportTest.cpp
+    MeshSmoothingTest.cpp
   LIBS minnaert::surface
   LABELS surface)
 # the case-table test reads the module's private table header

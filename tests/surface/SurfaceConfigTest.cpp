@@ -35,7 +35,7 @@ TEST_CASE("surface config: defaults when the section is absent") {
 
 TEST_CASE("surface config: values are read and turned into settings") {
     ConfigReader scene = ConfigReader::fromString(
-        R"({"surface": {"enabled": false, "resolution": 2, "kernelRadius": 2.5, "iso": 0.4, "blockCells": 6}})");
+        R"({"surface": {"enabled": false, "resolution": 2, "kernelRadius": 2.5, "iso": 0.4, "blockCells": 6, "smoothing": 3}})");
     const SurfaceConfig c = readSurfaceConfig(scene);
     scene.finish();
     CHECK(!c.enabled);
@@ -44,6 +44,9 @@ TEST_CASE("surface config: values are read and turned into settings") {
     CHECK(s.supportRadius == doctest::Approx(0.01));
     CHECK(s.iso == doctest::Approx(0.4));
     CHECK(s.blockCells == 6);
+    CHECK(s.smoothing == 3);
+    ConfigReader plain = ConfigReader::fromString(R"({})");
+    CHECK(makeSettings(readSurfaceConfig(plain), 0.01).smoothing == 16);  // scenes smooth by default
 
     ConfigReader absolute = ConfigReader::fromString(R"({"surface": {"cellSize": 0.003}})");
     CHECK(makeSettings(readSurfaceConfig(absolute), 0.01).cellSize == doctest::Approx(0.003));
@@ -58,6 +61,8 @@ TEST_CASE("surface config: errors name the file and field") {
     CHECK(errorOf(R"({"surface": {"cellSize": -1}})").find("cellSize") != std::string::npos);
     CHECK(errorOf(R"({"surface": {"cellSize": 0.01, "resolution": 2}})").find("not both") != std::string::npos);
     CHECK(errorOf(R"({"surface": {"blockCells": 2.5}})").find("blockCells") != std::string::npos);
+    CHECK(errorOf(R"({"surface": {"smoothing": 101}})").find("smoothing") != std::string::npos);
+    CHECK(errorOf(R"({"surface": {"smoothing": -1}})").find("smoothing") != std::string::npos);
     CHECK(errorOf(R"({"surface": 3})").find("surface") != std::string::npos);
     CHECK(errorOf(R"({"surface": {"kernelRadius": 1.5}})").empty());
 }

@@ -52,10 +52,71 @@ int blockCellsFor(const Settings& s) {
     return std::max(s.blockCells, needed);
 }
 
+// Vertex smoothing weight: 0 where the fullness two support radii inside the surface is at
+// most kBulkLow, 1 from kBulkHigh on (bulk liquid reads 1 there).
+constexpr float kBulkLow = 0.5f, kBulkHigh = 0.9f;
+
 // poly6 normalisation (Mueller et al. 2003): W(r) = 315 / (64 pi R^3) (1 - r^2/R^2)^3.
 float poly6Factor(float R) { return 315.0f / (64.0f * std::numbers::pi_v<float> * R * R * R); }
 
 }  // namespace
+
+void SurfaceExtractor::buildSubCells(float blockWidth) {
+    const int K = std::max(1, static_cast<int>(std::floor(blockWidth / (2.0f * settings_.particleSpacing))));
+    subCells_ = K;
+    const std::size_t cellsPerBlock = static_cast<std::size_t>(K) * K * K, blocks = blockKeys_.size();
+    const float inv = static_cast<float>(K) / blockWidth;
+    subBegin_.assign(blocks * cellsPerBlock + 1, 0);
+    for (std::size_t b = 0; b < blocks; ++b) {
+        const detail::BlockCoord bc = blockOf(blockKeys_[b]);
+        const float o[3] = {static_cast<float>(bc.x) * blockWidth, static_cast<float>(bc.y) * blockWidth,
+                            static_cast<float>(bc.z) * blockWidth};
+        for (std::uint32_t s = blockBegin_[b]; s < blockBegin_[b + 1]; ++s) {
+            int q[3];
+            for (int k = 0; k < 3; ++k) q[k] = std::clamp(floorToInt((sortedPositions_[s][k] - o[k]) * inv), 0, K - 1);
+            ++subBegin_[b * cellsPerBlock + (static_cast<std::size_t>(q[2]) * K + q[1]) * K + q[0] + 1];
+        }
+    }
+    for (std::size_t i = 0; i + 1 < subBegin_.size(); ++i) subBegin_[i + 1] += subBegin_[i];
+}
+
+float SurfaceExtractor::fullnessAt(Vec3f x, float blockWidth) const {
+    // Trilinear in the sub-cells' fullness (particle count times V / S^3, 1 for bulk liquid
+    // on the lattice), sampled at the sub-cell centres around x.
+    const int K = subCells_;
+    const float sub = blockWidth / static_cast<float>(K);
+    const std::size_t cellsPerBlock = static_cast<std::size_t>(K) * K * K;
+    const float s = settings_.particleSpacing, perParticle = s * s * s / (sub * sub * sub);
+    auto fdiv = [K](int a) { return a >= 0 ? a / K : -((-a + K - 1) / K); };
+    int g0[3];
+    float f[3];
+    for (int k = 0; k < 3; ++k) {
+        const float u = x[k] / sub - 0.5f;
+        g0[k] = floorToInt(u);
+        f[k] = u - static_cast<float>(g0[k]);
+    }
+    std::uint64_t lastKey = ~std::uint64_t(0);
+    std::size_t lastBlock = 0;
+    bool lastFound = false;
+    float value = 0;
+    for (int c = 0; c < 8; ++c) {
+        const int gx = g0[0] + (c & 1), gy = g0[1] + ((c >> 1) & 1), gz = g0[2] + ((c >> 2) & 1);
+        const float w = ((c & 1) ? f[0] : 1 - f[0]) * (((c >> 1) & 1) ? f[1] : 1 - f[1]) * (((c >> 2) & 1) ? f[2] : 1 - f[2]);
+        const int bx = fdiv(gx), by = fdiv(gy), bz = fdiv(gz);
+        const std::uint64_t key = blockKey(bx, by, bz);
+        if (key != lastKey) {
+            const auto it = std::lower_bound(blockKeys_.begin(), blockKeys_.end(), key);
+            lastKey = key;
+            lastFound = it != blockKeys_.end() && *it == key;
+            lastBlock = static_cast<std::size_t>(it - blockKeys_.begin());
+        }
+        if (!lastFound) continue;
+        const std::size_t cell =
+            lastBlock * cellsPerBlock + (static_cast<std::size_t>(gz - bz * K) * K + (gy - by * K)) * K + (gx - bx * K);
+        value += w * perParticle * static_cast<float>(subBegin_[cell + 1] - subBegin_[cell]);
+    }
+    return value;
+}
 
 SurfaceExtractor::SurfaceExtractor(const Settings& settings)
     : settings_(settings), mesher_(std::make_unique<detail::BlockMesher>()) {
@@ -246,6 +307,31 @@ void SurfaceExtractor::extract(JobSystem& jobs, const Particles& particles, Mesh
     };
     detail::MesherStats ms;
     mesher_->run(jobs, blocks, B, c, settings_.iso, sample, mesh, ms);
+
+    // 4. smoothing (MeshSmoothing.h), weighted by how much liquid lies behind each vertex:
+    // the particles' fullness two support radii inside (particle count per volume, in
+    // sub-cells two spacings wide, trilinear; 1 under bulk liquid). Sheets, filaments and
+    // drops thinner than about four support radii read less there and are smoothed less,
+    // those thinner than about two not at all (Taubin smoothing would shrink them).
+    const auto t4 = std::chrono::steady_clock::now();
+    vertexWeights_.clear();
+    if (settings_.smoothing > 0 && !mesh.empty()) {
+        const std::size_t nv = mesh.positions.size();
+        vertexWeights_.resize(nv);
+        buildSubCells(blockWidth);
+        const float depth = 2.0f * R;
+        jobs.parallelFor("surface.smooth.weights", nv, 512, [&](IndexRange r, unsigned) {
+            for (std::size_t v = r.begin; v < r.end; ++v) {
+                const float inside = fullnessAt(mesh.positions[v] - mesh.normals[v] * depth, blockWidth);
+                float w = std::clamp((inside - kBulkLow) / (kBulkHigh - kBulkLow), 0.0f, 1.0f);
+                if (w > 0 && particles.smoothingScale) w *= std::clamp(particles.smoothingScale(mesh.positions[v], mesh.normals[v]), 0.0f, 1.0f);
+                vertexWeights_[v] = w;
+            }
+        });
+        smoother_.smooth(jobs, mesh, vertexWeights_,
+                         {.iterations = settings_.smoothing, .normalIterations = settings_.smoothing / 2});
+    }
+    stats_.smoothMs = msSince(t4);
 
     stats_.liquidParticles = liquidCount;
     stats_.occupiedBlocks = blockKeys_.size();

@@ -14,6 +14,7 @@ void Settings::validate() const {
     if (!(cellSize > 0) || !std::isfinite(cellSize)) bad("cellSize", "must be > 0");
     if (!(iso > 0 && iso < 1)) bad("iso", "must be in (0, 1) (the field is 1 inside the liquid)");
     if (blockCells < 2 || blockCells > 64) bad("blockCells", "must be in [2, 64]");
+    if (smoothing < 0 || smoothing > 100) bad("smoothing", "must be in [0, 100]");
     if (supportRadius < particleSpacing)
         bad("supportRadius", "must be at least the particle spacing (else the field has holes)");
     if (supportRadius / cellSize > 63)
@@ -32,6 +33,7 @@ SurfaceConfig readSurfaceConfig(ConfigReader& scene) {
     c.iso = s.number("iso", c.iso, {.min = 0.0, .max = 1.0, .exclusiveMin = true});
     if (c.iso >= 1.0) s.fail("iso", "must be below 1 (the field is 1 inside the liquid)");
     c.blockCells = s.integer("blockCells", c.blockCells, {.min = 2, .max = 64});
+    c.smoothing = s.integer("smoothing", c.smoothing, {.min = 0, .max = 100});
     s.finish();
     return c;
 }
@@ -45,6 +47,7 @@ Settings makeSettings(const SurfaceConfig& config, double particleSpacing) {
                                                         : particleSpacing / config.resolution);
     s.iso = static_cast<float>(config.iso);
     s.blockCells = config.blockCells;
+    s.smoothing = config.smoothing;
     s.validate();
     return s;
 }

@@ -110,6 +110,28 @@ const render::FrameInput& FrameBuilder::build(SceneRunner& runner, render::ViewM
         surface::Particles p;
         p.positions = positions;
         p.liquid = m.liquid;
+        // The free surface is not smoothed within one surface support radius of the
+        // container's walls (fully from two on), where smoothing would round the liquid's rim
+        // away from the glass; the liquid's face against a wall (normal towards it) is.
+        const sph::ContainerConfig& cc = sim.config().container;
+        const sph::RigidTransform pose = const_cast<sph::Simulation&>(sim).container().transform();
+        const float R = float(m.scene->modules.surface.kernelRadius) * m.scene->modules.sph.spacing;
+        p.smoothingScale = [&cc, pose, R](Vec3f x, Vec3f n) {
+            const Vec3f l = pose.applyInverse(x), ln = pose.rotateInverse(n);
+            float side;
+            Vec3f out;  // the nearest side wall's outward normal
+            if (cc.shape == sph::ContainerShape::Box) {
+                const float dx = 0.5f * cc.size.x - std::abs(l.x), dz = 0.5f * cc.size.z - std::abs(l.z);
+                side = std::min(dx, dz);
+                out = dx < dz ? Vec3f{l.x < 0 ? -1.0f : 1.0f, 0, 0} : Vec3f{0, 0, l.z < 0 ? -1.0f : 1.0f};
+            } else {
+                const float r = std::sqrt(l.x * l.x + l.z * l.z);
+                side = cc.radius - r;
+                out = r > 0 ? Vec3f{l.x / r, 0, l.z / r} : Vec3f{1, 0, 0};
+            }
+            const float facing = std::max(dot(ln, out), 0.0f);
+            return std::max(std::clamp((side - R) / R, 0.0f, 1.0f), facing * facing);
+        };
         m.extractor->extract(runner.jobs(), p, m.mesh);
         surfaceMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         m.input.surface = render::makeMeshView(m.mesh);

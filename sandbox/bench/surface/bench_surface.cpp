@@ -1,9 +1,10 @@
 // Surface extraction time against particle count, grid resolution and
 // threads. Particles fill spheres (a drop) and slabs (a pool) on a lattice of
 // spacing 1 cm with a small jitter. Prints a table and writes CSV.
-//   bench_surface [--csv PATH] [--quick] [--ply PATH] [--shape sphere|slab] [--particles N] [--res R]
+//   bench_surface [--csv PATH] [--quick] [--ply PATH] [--shape sphere|slab] [--particles N] [--res R] [--smoothing N]
 //     --ply PATH        also writes the mesh of the 50k-particle sphere (1 cell per spacing)
 //     --shape/--particles/--res  run only that shape / particle count / cells per spacing
+//     --smoothing N              Taubin iterations on the mesh (default 16, the scenes' default; 0: off)
 // Wall time (median of the repetitions) and process CPU time per extraction
 // are both given: on a loaded machine the CPU time is the steadier figure.
 #include <algorithm>
@@ -76,6 +77,7 @@ int main(int argc, char** argv) {
     std::string onlyShape;
     std::size_t onlyCount = 0;
     float onlyRes = 0;
+    int smoothing = 16;  // the scenes' default (surface.smoothing)
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--csv") && i + 1 < argc) {
             csvPath = argv[++i];
@@ -87,12 +89,14 @@ int main(int argc, char** argv) {
             onlyCount = std::stoul(argv[++i]);
         } else if (!std::strcmp(argv[i], "--res") && i + 1 < argc) {
             onlyRes = std::stof(argv[++i]);
+        } else if (!std::strcmp(argv[i], "--smoothing") && i + 1 < argc) {
+            smoothing = std::stoi(argv[++i]);
         } else if (!std::strcmp(argv[i], "--quick")) {
             quick = true;
         } else {
             std::fprintf(stderr,
                          "usage: bench_surface [--csv PATH] [--quick] [--ply PATH] [--shape sphere|slab] "
-                         "[--particles N] [--res CELLS_PER_SPACING]\n");
+                         "[--particles N] [--res CELLS_PER_SPACING] [--smoothing ITERATIONS]\n");
             return 2;
         }
     }
@@ -106,11 +110,11 @@ int main(int argc, char** argv) {
     const int baseReps = quick ? 3 : 7;
 
     std::vector<Row> rows;
-    std::printf("surface extraction, spacing %.0f mm, kernel radius 2 spacings, iso 0.45, up to %d reps (median)\n",
-                kSpacing * 1000, baseReps);
-    std::printf("%-6s %9s %5s %3s %9s %9s %8s %8s %8s %8s %8s %8s %9s %9s\n", "shape", "particles", "c/h", "thr",
-                "median ms", "min ms", "cpu ms", "bin ms", "field ms", "merge ms", "sampled", "surface", "vertices",
-                "triangles");
+    std::printf("surface extraction, spacing %.0f mm, kernel radius 2 spacings, iso 0.45, smoothing %d, up to %d reps (median)\n",
+                kSpacing * 1000, smoothing, baseReps);
+    std::printf("%-6s %9s %5s %3s %9s %9s %8s %8s %8s %8s %8s %8s %8s %9s %9s\n", "shape", "particles", "c/h", "thr",
+                "median ms", "min ms", "cpu ms", "bin ms", "field ms", "merge ms", "smooth ms", "sampled", "surface",
+                "vertices", "triangles");
     for (const char* shape : {"sphere", "slab"}) {
         if (!onlyShape.empty() && onlyShape != shape) continue;
         for (std::size_t count : counts) {
@@ -123,6 +127,7 @@ int main(int argc, char** argv) {
                     s.particleSpacing = kSpacing;
                     s.supportRadius = 2.0f * kSpacing;
                     s.cellSize = kSpacing / res;
+                    s.smoothing = smoothing;
                     SurfaceExtractor extractor(s);
                     Mesh mesh;
                     extractor.extract(*jobs, {particles}, mesh);  // warm-up (scratch sizes settle)
@@ -141,10 +146,10 @@ int main(int argc, char** argv) {
                     std::sort(ms.begin(), ms.end());
                     Row row{shape, particles.size(), res, threads, ms[ms.size() / 2], ms.front(), cpuMs, last,
                             mesh.vertexCount(), mesh.triangleCount()};
-                    std::printf("%-6s %9zu %5.1f %3u %9.2f %9.2f %8.2f %8.2f %8.2f %8.2f %8zu %8zu %9zu %9zu\n",
+                    std::printf("%-6s %9zu %5.1f %3u %9.2f %9.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8zu %8zu %9zu %9zu\n",
                                 shape, row.particles, res, threads, row.medianMs, row.minMs, cpuMs, last.binMs,
                                 last.fieldMeshMs,
-                                last.mergeMs, last.sampledBlocks, last.surfaceBlocks, row.vertices, row.triangles);
+                                last.mergeMs, last.smoothMs, last.sampledBlocks, last.surfaceBlocks, row.vertices, row.triangles);
                     std::fflush(stdout);
                     if (!plyPath.empty() && count == 50000 && res == 1.0f && threads == 1 &&
                         std::strcmp(shape, "sphere") == 0) {
@@ -169,7 +174,7 @@ int main(int argc, char** argv) {
     for (const Row& r : rows)
         out << r.shape << ',' << r.particles << ',' << r.cellsPerSpacing << ',' << kSpacing / r.cellsPerSpacing << ','
             << r.threads << ',' << r.medianMs << ',' << r.minMs << ',' << r.cpuMs << ',' << r.stats.binMs << ','
-            << r.stats.fieldMeshMs << ',' << r.stats.mergeMs << ',' << r.stats.occupiedBlocks << ','
+            << r.stats.fieldMeshMs << ',' << r.stats.mergeMs << ',' << r.stats.smoothMs << ',' << r.stats.occupiedBlocks << ','
             << r.stats.sampledBlocks << ',' << r.stats.surfaceBlocks << ',' << r.stats.surfaceCells << ','
             << r.stats.sampledPoints << ',' << r.vertices << ',' << r.triangles << '\n';
     std::printf("wrote %s\n", csvPath.c_str());

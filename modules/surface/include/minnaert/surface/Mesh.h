@@ -3,9 +3,10 @@
 // input of the renderer).
 //
 // positions[i] and normals[i] describe vertex i (world space, metres; normals
-// unit length, pointing out of the liquid, from the field gradient, thesis
-// eq. 3.22). indices holds three vertex indices per triangle, counter-clockwise
-// seen from outside (the side normals point to). Vertices are welded: one per
+// unit length, pointing out of the liquid, from the field gradient (thesis
+// eq. 3.22), or from the smoothed triangles after MeshSmoothing). indices holds
+// three vertex indices per triangle, counter-clockwise seen from outside (the
+// side normals point to). Vertices are welded: one per
 // Marching Cubes grid edge, so neighbouring triangles share them.
 #include <cstdint>
 #include <vector>

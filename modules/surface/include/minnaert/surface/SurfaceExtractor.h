@@ -26,6 +26,7 @@
 // Thread safety: one extractor per thread of use; extract() runs its loops on
 // the given job system and gives the same mesh on any number of threads.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -33,6 +34,7 @@
 #include "minnaert/engine/JobSystem.h"
 #include "minnaert/engine/Math.h"
 #include "minnaert/surface/Mesh.h"
+#include "minnaert/surface/MeshSmoothing.h"
 #include "minnaert/surface/SurfaceSettings.h"
 
 namespace mn::surface {
@@ -49,6 +51,10 @@ struct Particles {
     std::span<const float> weights = {};
     // Optional phase mask, nonzero = liquid; air particles (0) make no surface. Empty: all liquid.
     std::span<const std::uint8_t> liquid = {};
+    // Optional factor in [0, 1] on the smoothing weight of a vertex, from its position and
+    // (unsmoothed) normal: e.g. 0 on the free surface next to a container's wall, where
+    // smoothing would round the liquid's rim away from the glass. Empty: 1.
+    std::function<float(Vec3f position, Vec3f normal)> smoothingScale = {};
 };
 
 struct ExtractionStats {
@@ -61,6 +67,7 @@ struct ExtractionStats {
     double binMs = 0;                 // binning particles into blocks
     double fieldMeshMs = 0;           // field + Marching Cubes (parallel)
     double mergeMs = 0;               // welding + output
+    double smoothMs = 0;              // vertex weights + smoothing + normals (settings.smoothing)
     double totalMs = 0;
 };
 
@@ -76,6 +83,11 @@ public:
     // Replaces `mesh` with the surface of the particles. Throws
     // std::invalid_argument on mismatched span sizes or non-finite positions.
     void extract(JobSystem& jobs, const Particles& particles, Mesh& mesh);
+
+    // Smoothing weight of every vertex of the last extracted mesh (settings.smoothing on):
+    // from the particles' fullness two support radii inside the surface (1 under bulk
+    // liquid, 0 in thin sheets and small drops).
+    const std::vector<float>& vertexWeights() const { return vertexWeights_; }
 
     // Field value and gradient at x (slow, O(N); for tests and probes).
     float fieldAt(const Particles& particles, Vec3f x, Vec3f* gradient = nullptr) const;
@@ -95,6 +107,16 @@ private:
     std::vector<Vec3f> blockLower_, blockUpper_;  // particle bounds per occupied block
     std::vector<std::uint64_t> candidateKeys_;
     std::vector<detail::BlockCoord> sampledBlocks_;
+    MeshSmoother smoother_;
+    std::vector<float> vertexWeights_;
+    // Particle counts of each occupied block's K^3 sub-cells (edge blockWidth / K, about two
+    // spacings), as prefix sums: sub-cell c of block b holds subBegin_[b K^3 + c + 1] -
+    // subBegin_[b K^3 + c] particles (smoothing weights only).
+    int subCells_ = 1;
+    std::vector<std::uint32_t> subBegin_;
+    void buildSubCells(float blockWidth);
+    // Liquid fullness at x (1 in bulk liquid), trilinear in the sub-cells' counts.
+    float fullnessAt(Vec3f x, float blockWidth) const;
 };
 
 }  // namespace mn::surface

@@ -10,6 +10,7 @@
 //   kernelRadius  [1]     2.0    support radius of the surface kernel, in particle spacings
 //   iso           [1]     0.45   iso level of the normalised liquid field (1 = full liquid)
 //   blockCells    [1]     8      cells per block edge of the sparse grid
+//   smoothing     [1]     16     Taubin lambda|mu iterations on the mesh, weighted (MeshSmoothing.h); 0: off
 #include <string>
 
 #include "minnaert/engine/Config.h"
@@ -24,6 +25,7 @@ struct SurfaceConfig {
     double kernelRadius = 2.0;  // in particle spacings
     double iso = 0.45;          // normalised field level
     int blockCells = 8;
+    int smoothing = 16;
 };
 
 struct Settings {
@@ -32,6 +34,7 @@ struct Settings {
     float cellSize = 0.01f;         // [m] Marching Cubes cell edge
     float iso = 0.45f;              // normalised field level in (0, 1)
     int blockCells = 8;             // cells per block edge (raised so blockCells * cellSize >= R)
+    int smoothing = 0;              // Taubin iterations (MeshSmoothing.h); 0: the Marching Cubes mesh
 
     // Throws std::invalid_argument naming the bad field.
     void validate() const;
