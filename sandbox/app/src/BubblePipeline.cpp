@@ -69,6 +69,12 @@ void BubblePipeline::update(std::size_t particles, std::vector<BubbleEventRow>& 
         centers_.insert(centers_.end(), {b.centre.x, b.centre.y, b.centre.z});
         radii_.push_back(b.radiusVolume);
     }
+    const bubbles::SubgridBubbles& sub = module_->subgridBubbles();
+    for (std::size_t k = 0; k < sub.size(); ++k) {
+        const Vec3f p = sub.positions()[k];
+        centers_.insert(centers_.end(), {p.x, p.y, p.z});
+        radii_.push_back(sub.radii()[k]);
+    }
     particleBubble_.assign(particles, -1);
     if (set.particleBubble.size() == particles)
         for (std::size_t i = 0; i < particles; ++i) {

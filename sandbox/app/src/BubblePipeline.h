@@ -39,7 +39,8 @@ public:
     std::size_t subgridBubbles() const;
     // Bubble id per particle row of the last update (-1: none), for snapshots.
     void particleBubbles(std::size_t particles, std::vector<std::int32_t>& out) const;
-    // Centres (xyz) and radii of the resolved bubbles of the last frame (render).
+    // Centres (xyz) and radii of the last frame's bubbles (render): the resolved ones, then
+    // the sub-grid ones (too small for the particles, bubbles module's SubgridBubbles).
     const std::vector<float>& bubbleCenters() const { return centers_; }
     const std::vector<float>& bubbleRadii() const { return radii_; }
     const std::map<std::string, std::uint64_t>& eventCounts() const { return counts_; }
