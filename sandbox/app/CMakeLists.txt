@@ -24,6 +24,7 @@ add_library(mn_sandbox_core STATIC
   src/Interrupt.cpp
   src/ModuleConfigs.cpp
   src/ParticleBudget.cpp
+  src/Plausibility.cpp
   src/Progress.cpp
   src/RunConfig.cpp
   src/Scene.cpp
@@ -55,6 +56,12 @@ foreach(m sph bubbles acoustics audio surface render)
     message(STATUS "minnaert-sandbox: module ${m} not present (hook left empty)")
   endif()
 endforeach()
+
+# The sweep bench's stability classifier (sandbox/bench/sweep) for metrics.json's verdict.
+if(TARGET mn_bench_stability)
+  target_link_libraries(mn_sandbox_core PUBLIC mn_bench_stability)
+  target_compile_definitions(mn_sandbox_core PUBLIC MN_HAVE_STABILITY=1)
+endif()
 
 add_executable(minnaert-sandbox src/main.cpp)
 target_link_libraries(minnaert-sandbox PRIVATE mn_sandbox_core)

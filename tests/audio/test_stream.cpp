@@ -201,7 +201,7 @@ TEST_CASE("audio.stream: rendered on its own thread with a trace, the lane is na
     for (const auto& [tid, name] : lanes)
         if (name == "audio") audioTid = tid;
     REQUIRE(audioTid == 1);
-    CHECK(lanes[0] == "thread 0");
+    CHECK(lanes[0] == "main");  // the thread that made the trace
 #if MN_TRACE_ENABLED
     for (const auto& e : j["traceEvents"])
         if (e["ph"] == "X" && e["tid"].get<int>() == audioTid) {

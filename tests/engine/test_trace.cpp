@@ -1,5 +1,8 @@
 #include <doctest/doctest.h>
 
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -62,7 +65,7 @@ TEST_CASE("trace: threads record at once into their own lanes, with names, nothi
     CHECK(trace.laneCount() == kThreads);
 }
 
-TEST_CASE("trace: a lane named from a string literal without copying, and unnamed lanes named by their index") {
+TEST_CASE("trace: a lane named from a string literal without copying; unnamed lanes are main or worker N") {
     Trace::Config cfg;
     cfg.eventsPerThread = 64;
     cfg.maxThreads = 4;
@@ -96,9 +99,64 @@ TEST_CASE("trace: a lane named from a string literal without copying, and unname
     }
     REQUIRE(lanes.size() == 3);
     CHECK(lanes[0] == "audio");
-    CHECK(lanes[1] == "thread 1");
+    CHECK(lanes[1] == "worker 1");  // a thread other than the trace's maker
     CHECK(lanes[2] == "second");
 #if MN_TRACE_ENABLED
     CHECK(zones[0] == 3);
 #endif
+}
+
+TEST_CASE("trace: the thread that made the trace is main; drained lanes never fill; a TraceFile keeps every event") {
+    Trace::Config cfg;
+    cfg.eventsPerThread = 10;
+    cfg.maxThreads = 4;
+    Trace trace(cfg);
+    const std::string path = (std::filesystem::temp_directory_path() / "mn_test_trace_stream.json").string();
+    std::remove(path.c_str());
+    {
+        TraceFile file(trace, path);
+        REQUIRE(file.ok());
+        std::thread worker([&trace] {
+            for (int i = 0; i < 8; ++i) {
+                MN_TRACE_ZONE(&trace, "w");
+            }
+        });
+        worker.join();
+        for (int round = 0; round < 20; ++round) {  // 20 x 8 events through a 10-event ring
+            for (int i = 0; i < 8; ++i) {
+                MN_TRACE_ZONE(&trace, "z");
+            }
+            CHECK(file.drain());
+        }
+        CHECK_FALSE(std::ifstream(path).good());  // only the temporary file until finish()
+        REQUIRE(file.finish());
+    }
+    const auto j = nlohmann::json::parse(std::ifstream(path));
+    std::map<int, std::string> lanes;
+    int zones = 0;
+    for (const auto& e : j["traceEvents"]) {
+        if (e["ph"] == "M") lanes[e["tid"].get<int>()] = e["args"]["name"].get<std::string>();
+        if (e["ph"] == "X") ++zones;
+    }
+#if MN_TRACE_ENABLED
+    CHECK(zones == 20 * 8 + 8);
+    CHECK(j["otherData"]["droppedEvents"] == 0);
+    CHECK(trace.droppedEvents() == 0);
+    REQUIRE(lanes.size() == 2);
+    CHECK(lanes[0] == "worker 1");
+    CHECK(lanes[1] == "main");
+#endif
+    std::remove(path.c_str());
+}
+
+TEST_CASE("trace: a TraceFile that is not finished leaves no file behind") {
+    Trace trace;
+    const std::string path = (std::filesystem::temp_directory_path() / "mn_test_trace_abandoned.json").string();
+    {
+        TraceFile file(trace, path);
+        { MN_TRACE_ZONE(&trace, "z"); }
+        file.drain();
+    }
+    CHECK_FALSE(std::ifstream(path).good());
+    CHECK_FALSE(std::ifstream(path + ".tmp").good());
 }

@@ -12,9 +12,24 @@ mn_add_test(test_sandbox
     test_graph_doc.cpp
     test_behaviour.cpp
     test_audio_pipeline.cpp
+    test_bad_input.cpp
   LIBS mn_sandbox_core
   LABELS sandbox)
 add_dependencies(test_sandbox minnaert-sandbox)
 target_compile_definitions(test_sandbox PRIVATE
+  MN_SANDBOX_EXE="$<TARGET_FILE:minnaert-sandbox>"
+  MN_SANDBOX_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out")
+
+# The fuzzing of issue 21 (mutated shipped scenes and command lines, each run
+# under a time limit): its own executable so `ctest -L fuzz` runs it alone.
+mn_add_test(test_sandbox_fuzz
+  SOURCES
+    ChildProcess.cpp
+    OutputChecks.cpp
+    test_fuzz.cpp
+  LIBS mn_sandbox_core
+  LABELS "sandbox;fuzz")
+add_dependencies(test_sandbox_fuzz minnaert-sandbox)
+target_compile_definitions(test_sandbox_fuzz PRIVATE
   MN_SANDBOX_EXE="$<TARGET_FILE:minnaert-sandbox>"
   MN_SANDBOX_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out")

@@ -38,6 +38,16 @@ std::string slurp(const std::string& path) {
 
 ChildResult runSandbox(const std::vector<std::string>& args, double timeoutSeconds,
                        const std::function<bool()>& interruptWhen) {
+    ChildOptions o;
+    o.timeoutSeconds = timeoutSeconds;
+    o.signalWhen = interruptWhen;
+    return runSandbox(args, o);
+}
+
+ChildResult runSandbox(const std::vector<std::string>& args, const ChildOptions& options) {
+    const double timeoutSeconds = options.timeoutSeconds;
+    const std::function<bool()>& interruptWhen = options.signalWhen;
+    const int pollMs = interruptWhen ? 10 : 50;
     static int counter = 0;
     const fs::path logDir = fs::path(MN_SANDBOX_TEST_OUT) / "logs";
     fs::create_directories(logDir);
@@ -56,6 +66,9 @@ ChildResult runSandbox(const std::vector<std::string>& args, double timeoutSecon
     posix_spawn_file_actions_addopen(&fa, 1, outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_addopen(&fa, 2, errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 29))
+    if (!options.workingDir.empty()) posix_spawn_file_actions_addchdir_np(&fa, options.workingDir.c_str());
+#endif
     // The child must run headless whatever the test machine has.
     std::vector<std::string> env;
     for (char** e = environ; *e; ++e) {
@@ -77,7 +90,8 @@ ChildResult runSandbox(const std::vector<std::string>& args, double timeoutSecon
     posix_spawn_file_actions_destroy(&fa);
 
     const auto start = std::chrono::steady_clock::now();
-    bool interrupted = false;
+    bool interrupted = false, repeated = false;
+    std::chrono::steady_clock::time_point signalledAt;
     int status = 0;
     for (;;) {
         const pid_t w = waitpid(pid, &status, WNOHANG);
@@ -91,10 +105,16 @@ ChildResult runSandbox(const std::vector<std::string>& args, double timeoutSecon
             break;
         }
         if (interruptWhen && !interrupted && interruptWhen()) {
-            kill(pid, SIGINT);
+            kill(pid, options.signal);
             interrupted = true;
+            signalledAt = std::chrono::steady_clock::now();
         }
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        if (interrupted && !repeated && options.repeatAfterMs >= 0 &&
+            std::chrono::steady_clock::now() - signalledAt >= std::chrono::milliseconds(options.repeatAfterMs)) {
+            kill(pid, options.signal);
+            repeated = true;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(pollMs));
     }
     if (WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
     else if (WIFSIGNALED(status)) r.exitCode = 128 + WTERMSIG(status);

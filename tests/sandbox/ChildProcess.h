@@ -19,6 +19,17 @@ struct ChildResult {
 ChildResult runSandbox(const std::vector<std::string>& args, double timeoutSeconds = 120,
                        const std::function<bool()>& interruptWhen = {});
 
+// The same with more control: which signal, sent again after a delay, and the
+// child's working directory.
+struct ChildOptions {
+    double timeoutSeconds = 120;
+    std::function<bool()> signalWhen;  // polled every 10 ms; the signal goes once it is true
+    int signal = 2;                    // SIGINT
+    int repeatAfterMs = -1;            // >= 0: the same signal once more after this delay
+    std::string workingDir;            // empty: the test's own
+};
+ChildResult runSandbox(const std::vector<std::string>& args, const ChildOptions& options);
+
 std::string sandboxExe();
 std::string testOutDir(const std::string& name);  // fresh (emptied) folder per test
 

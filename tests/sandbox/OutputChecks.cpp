@@ -162,6 +162,37 @@ VtuInfo readVtuInfo(const std::string& path) {
     return v;
 }
 
+VtuColumns readVtuColumns(const std::string& path) {
+    VtuColumns c;
+    if (!readVtuInfo(path).ok) return c;
+    const std::string s = slurpFile(path);
+    const auto piece = s.find("<Piece ");
+    const auto appended = s.find("<AppendedData encoding=\"raw\">");
+    bool found = false;
+    const std::uint64_t n = attrU64(s.substr(piece, s.find('>', piece) - piece), "NumberOfPoints", &found);
+    const std::size_t dataStart = s.find('_', appended) + 1;
+    std::size_t at = piece;
+    while ((at = s.find("<", at + 1)) < appended) {
+        const std::string tag = s.substr(at, s.find('>', at) - at);
+        if (tag.rfind("<DataArray", 0) != 0) continue;
+        const std::string type = attr(tag, "type");
+        const std::string name = attr(tag, "Name");
+        const std::uint64_t comps = attrU64(tag, "NumberOfComponents", &found);
+        const char* data = s.data() + dataStart + attrU64(tag, "offset", &found) + 8;
+        if (name.empty() && type == "Float32" && comps == 3) {
+            const float* p = reinterpret_cast<const float*>(data);
+            for (std::uint64_t i = 0; i < n; ++i) c.y.push_back(p[3 * i + 1]);
+        } else if (name == "phase" && type == "UInt8") {
+            c.phase.assign(reinterpret_cast<const std::uint8_t*>(data), reinterpret_cast<const std::uint8_t*>(data) + n);
+        } else if (name == "pressure" && type == "Float32") {
+            const float* p = reinterpret_cast<const float*>(data);
+            c.pressure.assign(p, p + n);
+        }
+    }
+    c.ok = c.y.size() == n && c.pressure.size() == n;
+    return c;
+}
+
 std::vector<PvdEntry> readPvd(const std::string& path) {
     std::vector<PvdEntry> out;
     const std::string s = slurpFile(path);

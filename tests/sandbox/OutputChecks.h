@@ -40,6 +40,15 @@ struct VtuInfo {
 };
 VtuInfo readVtuInfo(const std::string& path);
 
+// Some columns of a VTU snapshot: heights, phase and pressure per particle.
+struct VtuColumns {
+    bool ok = false;
+    std::vector<float> y;               // position.y [m]
+    std::vector<std::uint8_t> phase;    // empty when absent
+    std::vector<float> pressure;        // [Pa]
+};
+VtuColumns readVtuColumns(const std::string& path);
+
 // Files listed by a .pvd collection (relative to it) and their times.
 struct PvdEntry {
     double time = 0;

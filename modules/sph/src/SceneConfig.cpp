@@ -10,10 +10,10 @@ namespace {
 TimeStepConfig readTimeStep(ConfigReader r) {
     TimeStepConfig t;
     t.adaptive = r.choice("mode", "adaptive", {"adaptive", "fixed"}) == "adaptive";
-    t.cfl = float(r.number("cfl", t.cfl, {.min = 0, .max = 1, .exclusiveMin = true}));
-    t.forceFactor = float(r.number("forceFactor", t.forceFactor, {.min = 0, .max = 1, .exclusiveMin = true}));
-    t.viscosityFactor =
-        float(r.number("viscosityFactor", t.viscosityFactor, {.min = 0, .max = 1, .exclusiveMin = true}));
+    // At least 0.01 (1/40 of the defaults): below it no frame ends in reasonable time.
+    t.cfl = float(r.number("cfl", t.cfl, {.min = 0.01, .max = 1}));
+    t.forceFactor = float(r.number("forceFactor", t.forceFactor, {.min = 0.01, .max = 1}));
+    t.viscosityFactor = float(r.number("viscosityFactor", t.viscosityFactor, {.min = 0.01, .max = 1}));
     t.minStep = float(r.number("min", t.minStep, {.min = 1e-9, .max = 1}));
     t.maxStep = float(r.number("max", t.maxStep, {.min = 1e-9, .max = 1}));
     t.fixedStep = float(r.number("dt", t.fixedStep, {.min = 1e-9, .max = 1}));

@@ -1,7 +1,9 @@
 #include "AppOptions.h"
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include <CLI/CLI.hpp>
 
@@ -23,6 +25,29 @@ std::string defaultScenePath() {
     return (std::filesystem::path(defaultScenesDir()) / "default.json").string();
 }
 
+namespace {
+std::string num(double v) {
+    std::ostringstream o;
+    o << v;
+    return o.str();
+}
+// CLI::Range lets NaN through (every comparison with it is false): a finite range.
+CLI::Validator finiteRange(double min, double max) {
+    CLI::Validator v(
+        [min, max](std::string& s) -> std::string {
+            double x = 0;
+            if (!CLI::detail::lexical_cast(s, x)) return "'" + s + "' is not a number";
+            if (!std::isfinite(x)) return "'" + s + "' is not a finite number";
+            if (x < min || x > max)
+                return "value " + s + " not in range [" + num(min) + " - " +
+                       num(max) + "]";
+            return {};
+        },
+        "FLOAT in [" + num(min) + " - " + num(max) + "]");
+    return v;
+}
+}  // namespace
+
 std::optional<int> parseAppOptions(int argc, char** argv, AppOptions& o) {
     CLI::App app{
         "minnaert-sandbox: liquid with air bubbles and their sound.\n"
@@ -38,16 +63,16 @@ std::optional<int> parseAppOptions(int argc, char** argv, AppOptions& o) {
     h->excludes(w);
     app.add_option("--out,-o", o.outDir, "output folder (default: out/<scene name>)");
     app.add_option("--duration,-d", o.duration, "simulated time to run [s]")
-        ->check(CLI::Range(1e-6, 1e5));
+        ->check(finiteRange(1e-6, 1e5));
     app.add_option("--threads,-j", o.threads, "worker threads (0: all hardware threads)")
         ->check(CLI::Range(0, 1024));
     app.add_option("--frame-rate", o.frameRate, "frames per simulated second (scene: frameRate)")
-        ->check(CLI::Range(1.0, 1000.0));
+        ->check(finiteRange(1.0, 1000.0));
     app.add_option("--frames-every", o.framesEvery, "PNG frame interval [s] (0: no frames)")
-        ->check(CLI::Range(0.0, 1e5));
+        ->check(finiteRange(0.0, 1e5));
     app.add_option("--snapshots-every", o.snapshotsEvery,
                    "particle snapshot interval [s] (0: no snapshots)")
-        ->check(CLI::Range(0.0, 1e5));
+        ->check(finiteRange(0.0, 1e5));
     app.add_option("--width", o.width, "frame width [px]")->check(CLI::Range(16, 8192));
     app.add_option("--height", o.height, "frame height [px]")->check(CLI::Range(16, 8192));
     app.add_flag("--no-audio", o.noAudio, "no sound: no WAV, no audio device");
@@ -61,7 +86,7 @@ std::optional<int> parseAppOptions(int argc, char** argv, AppOptions& o) {
         ->check(CLI::IsMember({"text", "dot"}));
     app.add_option("--memory-limit", o.memoryLimitMiB,
                    "memory budget for particles [MiB] (default: half the available memory)")
-        ->check(CLI::Range(1.0, 1e9));
+        ->check(finiteRange(1.0, 1e9));
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

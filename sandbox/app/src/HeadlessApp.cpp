@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include <minnaert/engine/Config.h>
+#include <minnaert/engine/Trace.h>
 #if MN_HAVE_RENDER
 #include <minnaert/render/OrbitCamera.h>
 #endif
@@ -22,6 +23,7 @@
 #include "Progress.h"
 #include "SceneRunner.h"
 #include "output/BubbleEventCsv.h"
+#include "Plausibility.h"
 #include "output/MetricsWriter.h"
 #include "output/Mp4Encoder.h"
 #include "output/SoundReport.h"
@@ -78,10 +80,9 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
         std::cerr << "minnaert-sandbox: " << e.what() << '\n';
         return kExitDeviceOrOutput;
     } catch (const std::exception& e) {
-        std::cerr << "minnaert-sandbox: the scene could not be set up: " << e.what() << '\n';
+        std::cerr << "minnaert-sandbox: " << scene.path << ": the scene could not be set up: " << e.what() << '\n';
         return kExitSimulationFailed;
     }
-
     std::unique_ptr<WavWriter> wav;
     std::unique_ptr<SoundAnalyzer> sound;  // sound_report.json
     std::unique_ptr<BubbleEventCsv> csv;
@@ -103,9 +104,40 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
         std::string why;
         renderer = FrameRenderer::createHeadless(scene, &why);
         if (!renderer) {
+            // Frames were asked for: a run without them is not the run asked for (exit 4).
+#if MN_HAVE_RENDER
+            std::cerr << "minnaert-sandbox: cannot make PNG frames (" << scene.modules.render.width << " x "
+                      << scene.modules.render.height << ", " << scene.modules.render.samples
+                      << " samples): " << why << "; --frames-every 0 runs without frames\n";
+            return kExitDeviceOrOutput;
+#else
             st.warnings.push_back("no PNG frames: " + why);
             std::cerr << "minnaert-sandbox: warning: no PNG frames: " << why << '\n';
+#endif
         }
+    }
+
+    // metrics.json exists from the start ("status": "running"), padded, so that its
+    // final version can take the same disk blocks when the disk is full by then.
+    if (oc.metrics) {
+        try {
+            reserveMetricsFile(out->file("metrics.json"), run.name, scene.path);
+        } catch (const OutputError& e) {
+            std::cerr << "minnaert-sandbox: " << e.what() << '\n';
+            return kExitDeviceOrOutput;
+        }
+    }
+    // The trace goes to disk frame by frame (every event kept, whatever the run's length).
+    std::unique_ptr<TraceFile> traceFile;
+    if (oc.trace) {
+        traceFile = std::make_unique<TraceFile>(runner->engine().trace(), out->file("trace.json"));
+        if (!traceFile->ok()) {
+            std::cerr << "minnaert-sandbox: " << traceFile->error() << '\n';
+            return kExitDeviceOrOutput;
+        }
+        // After every step, not only every frame: a frame of a big scene records more
+        // events on one lane than a lane holds.
+        runner->setStepHook([t = traceFile.get()] { t->drain(); });
     }
 
 #if MN_HAVE_RENDER
@@ -186,6 +218,7 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
                 for (const BubbleEventRow& r : runner->frameEvents()) csv->add(r);
                 csv->flush();
             }
+            if (traceFile && !traceFile->drain()) throw OutputError(traceFile->error());  // also after the frame systems
             const std::uint64_t done = f + 1;
             if (renderer && done % pngEvery == 0) writePngFrame();
             if (pvd && done % snapEvery == 0) writeSnapshot();
@@ -257,11 +290,26 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
         }
     }
 
-    if (oc.trace) {
+    // The trace before metrics.json: on a full disk, its removed temporary file frees space.
+    bool traceWritten = false;
+    if (traceFile) {
+        runner->setStepHook({});
+        runner->audio().stop();  // its thread records into the trace: the last events in
         std::string err;
-        if (!runner->engine().trace().writeChromeJson(out->file("trace.json"), &err))
-            noteOutputError(OutputError(out->file("trace.json") + ": " + err));
+        traceWritten = traceFile->finish(&err);
+        if (!traceWritten) noteOutputError(OutputError(out->file("trace.json") + ": " + err));
     }
+    // A run that left the plausible range says so (the sweep's stability classifier
+    // and the density error): status "implausible", with the reasons as warnings.
+    Plausibility& plausibility = runner->plausibility();
+    if (st.status == "ok" && !plausibility.plausible()) {
+        st.status = "implausible";
+        for (const std::string& p : plausibility.problems()) {
+            st.warnings.push_back(p);
+            std::cerr << "minnaert-sandbox: warning: " << p << '\n';
+        }
+    }
+    for (const std::string& w : scene.warnings) st.warnings.insert(st.warnings.begin(), w);
     if (oc.metrics) {
         nlohmann::json m;
         m["scene"] = run.name;
@@ -296,9 +344,23 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
                         {"wavPeak", wav ? wav->peak() : 0.0f},
                         {"bubbleEvents", csv ? csv->rows() : 0},
                         {"mp4", mp4Path}};
+        m["stability"] = plausibility.json();
+        if (oc.trace) {
+            const Trace& tr = runner->engine().trace();
+            nlohmann::json lanes = nlohmann::json::array();
+            for (std::size_t l = 0; l < tr.laneCount(); ++l) lanes.push_back(tr.laneName(l));
+            m["trace"] = {{"file", traceWritten ? out->file("trace.json") : std::string()},
+                          {"recordedEvents", tr.recordedEvents()},
+                          {"writtenEvents", traceFile ? traceFile->written() : 0},
+                          {"droppedEvents", tr.droppedEvents()},
+                          {"lanes", lanes}};
+            if (tr.droppedEvents() > 0)
+                st.warnings.push_back("the trace dropped " + std::to_string(tr.droppedEvents()) + " events");
+        }
+        m["peakResidentBytes"] = peakResidentBytes();
         m["warnings"] = st.warnings;
         try {
-            writeJsonFile(out->file("metrics.json"), m);
+            writeMetricsFile(out->file("metrics.json"), m);
         } catch (const std::exception& e) {
             noteOutputError(e);
         }

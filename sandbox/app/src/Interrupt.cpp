@@ -26,6 +26,9 @@ void installInterruptHandlers() {
     sa.sa_flags = SA_RESTART;
     sigaction(SIGINT, &sa, nullptr);
     sigaction(SIGTERM, &sa, nullptr);
+    sigaction(SIGHUP, &sa, nullptr);  // the terminal went away: finish the outputs as for Ctrl-C
+    // A file-size limit (ulimit -f) makes a write fail with EFBIG, reported as an output error.
+    signal(SIGXFSZ, SIG_IGN);
 }
 
 bool interruptRequested() { return gSignal.load(std::memory_order_relaxed) != 0; }

@@ -1,5 +1,5 @@
 #pragma once
-// Ctrl-C handling: SIGINT and SIGTERM set a flag that the run loop checks once
+// Ctrl-C handling: SIGINT, SIGTERM and SIGHUP set a flag that the run loop checks once
 // per frame; the loop then stops and finalises every output. A second signal
 // while the first is being handled restores the default action (a user who
 // presses Ctrl-C twice gets the process killed at once).

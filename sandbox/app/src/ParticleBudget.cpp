@@ -108,9 +108,13 @@ ParticleEstimate estimateParticles(const json& scene, double defaultSpacing) {
     if (auto c = scene.find("container"); c != scene.end() && c->is_object())
         layers = std::max(1.0, numberOf(*c, "layers", kBoundaryLayers));
     e.boundaryParticles = layers * containerArea(scene) / (e.spacing * e.spacing);
-    e.bytes = (e.liquidParticles + e.airParticles) * kBytesPerFluidParticle +
-              e.boundaryParticles * kBytesPerBoundaryParticle;
+    e.bytes = estimateBytes(e);
     return e;
+}
+
+double estimateBytes(const ParticleEstimate& e) {
+    return (e.liquidParticles + e.airParticles) * kBytesPerFluidParticle +
+           e.boundaryParticles * kBytesPerBoundaryParticle;
 }
 
 double defaultMemoryBudget() {

@@ -24,12 +24,17 @@ struct ParticleEstimate {
     double total() const { return liquidParticles + airParticles + boundaryParticles; }
 };
 
-inline constexpr double kBytesPerFluidParticle = 640;     // columns, neighbours (~40 x 8 B), scratch
-inline constexpr double kBytesPerBoundaryParticle = 160;  // position, volume, neighbours
-inline constexpr int kBoundaryLayers = 1;  // the SPH module's default container.layers
+// Measured (issue 21): resting_tank at 5 mm (180k liquid, ~66k boundary particles)
+// peaked at 299 MiB resident against 19 MiB for the same scene at 2 cm; the old
+// figures (640 B and 160 B, one boundary layer) were 2.4 x low.
+inline constexpr double kBytesPerFluidParticle = 1600;    // columns, neighbours (~40 x 8 B), sort scratch, other modules
+inline constexpr double kBytesPerBoundaryParticle = 400;  // position, volume, neighbours, grid
+inline constexpr int kBoundaryLayers = 2;  // the SPH module's default: ceil(h / spacing), h = 2 spacing
 inline constexpr double kMaxParticles = 2.0e9;            // 32-bit indices in the modules
 
 ParticleEstimate estimateParticles(const nlohmann::json& scene, double defaultSpacing);
+// Memory [B] for the estimate's particle counts.
+double estimateBytes(const ParticleEstimate& e);
 
 // Half of MemAvailable (or of physical memory when /proc/meminfo is absent) [B].
 double defaultMemoryBudget();

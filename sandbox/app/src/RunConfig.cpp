@@ -16,6 +16,10 @@ RunConfig readRunConfig(ConfigReader& scene, const std::string& fileStem) {
                                    "' may hold only letters, digits, '_', '-' and '.' (it names "
                                    "the output folder)");
     }
+    // One plain path component: "." and ".." would put the outputs (and the clean-up of
+    // an earlier run's files) in out/ itself or in the current folder.
+    if (c.name == "." || c.name == "..")
+        scene.fail("name", "'" + c.name + "' is not a name (it names the output folder out/<name>/)");
     c.description = scene.string("description", "");
     c.duration = scene.number("duration", c.duration, {.min = 0, .max = 1e5, .exclusiveMin = true});
     c.threads = scene.integer("threads", c.threads, {.min = 0, .max = 1024});

@@ -5,10 +5,150 @@
 #include <sstream>
 
 #include <minnaert/engine/Config.h>
+#if MN_HAVE_SPH
+#include <minnaert/sph/SceneConfig.h>
+#endif
+#if MN_HAVE_RENDER
+#include <minnaert/render/RenderConfig.h>
+#endif
 
 #include "AppOptions.h"
 
 namespace mn::app {
+
+namespace {
+
+#if MN_HAVE_SPH
+// Fraction of a block's (or drop's) volume inside the container at rest, by
+// sampling the block on a 24^3 grid: what the SPH module's lattice keeps of it.
+struct Inside {
+    double volume = 0;    // the block's own volume [m^3]
+    double fraction = 0;  // inside the container's walls
+};
+
+Inside insideContainer(const sph::FluidBlock& b, const sph::ContainerConfig& c) {
+    Vec3f lo, hi;
+    switch (b.shape) {
+        case sph::BlockShape::Box: lo = b.min, hi = b.max; break;
+        case sph::BlockShape::Sphere:
+            lo = b.center - Vec3f{b.radius, b.radius, b.radius};
+            hi = b.center + Vec3f{b.radius, b.radius, b.radius};
+            break;
+        case sph::BlockShape::Cylinder:
+            lo = b.center - Vec3f{b.radius, 0, b.radius};
+            hi = b.center + Vec3f{b.radius, b.height, b.radius};
+            break;
+    }
+    auto inBlock = [&](Vec3f p) {
+        switch (b.shape) {
+            case sph::BlockShape::Box: return true;
+            case sph::BlockShape::Sphere: return lengthSquared(p - b.center) <= b.radius * b.radius;
+            case sph::BlockShape::Cylinder: {
+                const float dx = p.x - b.center.x, dz = p.z - b.center.z;
+                return dx * dx + dz * dz <= b.radius * b.radius;
+            }
+        }
+        return true;
+    };
+    auto inContainer = [&](Vec3f w) {
+        const Vec3f p = w - c.position;  // local frame at rest: origin at the floor's centre
+        if (p.y < 0) return false;
+        if (c.shape == sph::ContainerShape::Box)
+            return std::abs(p.x) <= 0.5f * c.size.x && p.y <= c.size.y && std::abs(p.z) <= 0.5f * c.size.z;
+        return p.x * p.x + p.z * p.z <= c.radius * c.radius && p.y <= c.height;
+    };
+    constexpr int n = 24;
+    std::size_t inside = 0, total = 0;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            for (int k = 0; k < n; ++k) {
+                const Vec3f p{lo.x + (hi.x - lo.x) * (i + 0.5f) / n, lo.y + (hi.y - lo.y) * (j + 0.5f) / n,
+                              lo.z + (hi.z - lo.z) * (k + 0.5f) / n};
+                if (!inBlock(p)) continue;
+                ++total;
+                inside += inContainer(p) ? 1 : 0;
+            }
+    Inside r;
+    const double pi = 3.14159265358979;
+    switch (b.shape) {
+        case sph::BlockShape::Box: r.volume = double(hi.x - lo.x) * (hi.y - lo.y) * (hi.z - lo.z); break;
+        case sph::BlockShape::Sphere: r.volume = 4.0 / 3.0 * pi * b.radius * b.radius * b.radius; break;
+        case sph::BlockShape::Cylinder: r.volume = pi * b.radius * b.radius * b.height; break;
+    }
+    r.fraction = total ? double(inside) / double(total) : 0.0;
+    return r;
+}
+
+// Blocks and drops wholly outside the container are refused (they would make no
+// particle); partly outside, a warning says how much is clipped. Returns the
+// liquid volume that the lattice will fill [m^3].
+double checkBlocks(Scene& s) {
+    const sph::SceneConfig& c = s.modules.sph;
+    double volume = 0;
+    auto check = [&](const sph::FluidBlock& b, const std::string& where) {
+        const Inside in = insideContainer(b, c.container);
+        if (in.fraction <= 0)
+            throw ConfigError(s.path + ": " + where +
+                              ": lies entirely outside the container: it would make no particle");
+        if (in.fraction < 0.98) {
+            std::ostringstream m;
+            m.precision(3);
+            m << where << ": " << 100 * (1 - in.fraction)
+              << " % of it lies outside the container and is left out";
+            s.warnings.push_back(m.str());
+        }
+        return in.volume * in.fraction;
+    };
+    for (std::size_t i = 0; i < c.fluid.size(); ++i) {
+        const double v = check(c.fluid[i], "fluid[" + std::to_string(i) + "]");
+        if (c.fluid[i].phase == sph::kLiquid) volume += v;
+    }
+    for (std::size_t i = 0; i < c.drops.size(); ++i) {
+        sph::FluidBlock b;
+        b.shape = sph::BlockShape::Sphere;
+        b.center = c.drops[i].center;
+        b.radius = c.drops[i].radius;
+        volume += check(b, "drops[" + std::to_string(i) + "]");
+    }
+    return volume;
+}
+
+// Step counts that cannot fit a frame: refused before the run, not after
+// timeStep.maxSubsteps slow steps.
+void checkStepCounts(const Scene& s) {
+    const sph::TimeStepConfig& t = s.modules.sph.timeStep;
+    const double frameDt = s.run.frameDt();
+    auto refuse = [&](const char* key, double dt) {
+        const double steps = std::ceil(frameDt / dt - 1e-9);
+        if (steps <= double(t.maxSubsteps)) return;
+        std::ostringstream m;
+        m << s.path << ": timeStep." << key << ": a step of at most " << dt << " s needs " << steps
+          << " steps per frame of " << frameDt << " s, more than timeStep.maxSubsteps = " << t.maxSubsteps;
+        throw ConfigError(m.str());
+    };
+    if (!t.adaptive) refuse("dt", t.fixedStep);
+    refuse("max", t.maxStep);
+}
+#endif
+
+#if MN_HAVE_RENDER
+// The headless frame's framebuffers (multisampled colour + depth, resolved colour)
+// must fit: 16384^2 at 16 samples would need 32 GiB and fails as "incomplete".
+inline constexpr double kMaxFramebufferBytes = 2.0 * (1ull << 30);
+void checkRenderSize(const Scene& s) {
+    const render::RenderConfig& r = s.modules.render;
+    const double bytes = double(r.width) * r.height * (8.0 * r.samples + 4.0);
+    if (bytes > kMaxFramebufferBytes) {
+        std::ostringstream m;
+        m << s.path << ": render: " << r.width << " x " << r.height << " at " << r.samples
+          << " samples needs about " << formatBytes(bytes) << " of framebuffer, over the limit of "
+          << formatBytes(kMaxFramebufferBytes) << "; lower render.width/height or render.samples";
+        throw ConfigError(m.str());
+    }
+}
+#endif
+
+}  // namespace
 
 Scene loadScene(const std::string& path, const AppOptions* options) {
     Scene s;
@@ -54,8 +194,23 @@ Scene loadScene(const std::string& path, const AppOptions* options) {
     }
     if (s.run.output.dir.empty()) s.run.output.dir = "out/" + s.run.name;
 
+#if MN_HAVE_RENDER
+    if (s.run.output.framesEvery > 0) checkRenderSize(s);
+#endif
     // Particle budget, before any module allocates.
     s.estimate = estimateParticles(*root.node(), 0.01);
+#if MN_HAVE_SPH
+    checkStepCounts(s);
+    {
+        // What the lattice keeps: blocks clipped by the container.
+        const double spacing = s.modules.sph.spacing;
+        if (s.estimate.spacing > 0)
+            s.estimate.boundaryParticles *= (s.estimate.spacing / spacing) * (s.estimate.spacing / spacing);
+        s.estimate.spacing = spacing;
+        s.estimate.liquidParticles = checkBlocks(s) / (double(spacing) * spacing * spacing);
+        s.estimate.bytes = estimateBytes(s.estimate);
+    }
+#endif
     s.memoryBudget = options && options->memoryLimitMiB ? *options->memoryLimitMiB * 1024.0 * 1024.0
                                                         : defaultMemoryBudget();
     const double n = s.estimate.total();
@@ -87,6 +242,7 @@ std::string describeScene(const Scene& s) {
       << " air, " << std::int64_t(s.estimate.boundaryParticles) << " boundary), ~"
       << formatBytes(s.estimate.bytes) << "\n  modules:";
     for (const std::string& m : builtModules()) o << ' ' << m;
+    for (const std::string& w : s.warnings) o << "\n  warning: " << w;
     return o.str();
 }
 

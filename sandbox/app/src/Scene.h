@@ -22,6 +22,7 @@ struct Scene {
     ParticleEstimate estimate;
     double memoryBudget = 0;  // [B]
     std::vector<std::string> ignoredSections;  // keys of modules not built into this binary
+    std::vector<std::string> warnings;         // accepted but doubtful (a block partly outside the container)
 };
 
 // options: the command-line overrides (may be null). memoryBudget <= 0: the default.

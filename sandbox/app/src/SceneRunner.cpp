@@ -1,7 +1,9 @@
 #include "SceneRunner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 
 #include <minnaert/engine/Config.h>
 
@@ -73,6 +75,11 @@ void SceneRunner::build() {
     else
         audio_->reset(trace);
     bubbles_ = std::make_unique<BubblePipeline>(bubbleModule);
+#if MN_HAVE_SPH
+    plausibility_ = std::make_unique<Plausibility>(*sim_);
+#else
+    plausibility_ = std::make_unique<Plausibility>();
+#endif
     frameEvents_.clear();
     totalEvents_ = 0;
     densityErrorSum_ = densityErrorMax_ = 0;
@@ -108,15 +115,32 @@ void SceneRunner::advanceFrame() {
         int guard = 0;
         while (frameEnd - engine_->time() > 1e-7) {
 #if MN_HAVE_SPH
-            stepOnce(sphModule_->nextTimeStep(*jobs_, float(frameEnd - engine_->time())));
+            const float dt = sphModule_->nextTimeStep(*jobs_, float(frameEnd - engine_->time()));
+            const sph::TimeStepConfig& T = scene_.modules.sph.timeStep;
+            if (sim_->diagnostics().dtLimit.rfind("min", 0) == 0) {
+                // The limits want less than timeStep.min: at that step this frame alone needs
+                // more steps than allowed. Say so now rather than after maxSubsteps steps.
+                const double needed = guard + std::ceil((frameEnd - engine_->time()) / double(dt));
+                if (needed > double(T.maxSubsteps)) {
+                    std::ostringstream m;
+                    m << "step " << sim_->diagnostics().step << ": the time-step limits want less than timeStep.min = "
+                      << T.minStep << " s; at that step this frame needs about " << needed
+                      << " steps, more than timeStep.maxSubsteps = " << T.maxSubsteps
+                      << " (timeStep.cfl, forceFactor or viscosityFactor far too small, or a far too stiff liquid)";
+                    throw SimulationError(m.str());
+                }
+            }
+            stepOnce(dt);
+            if (stepHook_) stepHook_();
             const sph::Diagnostics& d = sim_->diagnostics();
+            plausibility_->observe(d);
             densityErrorSum_ += d.avgDensityError;
             densityErrorMax_ = std::max(densityErrorMax_, double(d.maxDensityError));
             ++densitySamples_;
             if (d.lost > 0)
                 throw SimulationError("step " + std::to_string(d.step) + ": " + std::to_string(d.lost) +
                                       " particle(s) left the container");
-            if (++guard > scene_.modules.sph.timeStep.maxSubsteps)
+            if (++guard > T.maxSubsteps)
                 throw SimulationError("more than timeStep.maxSubsteps steps in one frame");
 #else
             engine_->step(frameEnd - engine_->time());
@@ -125,11 +149,13 @@ void SceneRunner::advanceFrame() {
         }
         engine_->frame(frameDt());
         afterFrame();
-    } catch (const SimulationError&) {
+    } catch (const SimulationError& e) {
+        plausibility_->observeError(e.what());
         throw;
     } catch (const ConfigError&) {
         throw;
     } catch (const std::exception& e) {
+        plausibility_->observeError(e.what());
         throw SimulationError(e.what());
     }
 }

@@ -11,6 +11,7 @@
 // offline renderer or the live callback) records its lane "audio" into the
 // engine's trace when the scene traces.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -22,6 +23,7 @@
 #include <minnaert/engine/JobSystem.h>
 
 #include "AudioPipeline.h"
+#include "Plausibility.h"
 #include "Scene.h"
 #include "output/BubbleEventCsv.h"
 #include "output/VtuWriter.h"
@@ -60,6 +62,9 @@ public:
 
     // Simulates one frame. Throws SimulationError naming what failed.
     void advanceFrame();
+    // Called after every step of advanceFrame (headless: the trace drained to its
+    // file, so no lane fills however many events a frame records). Must not throw.
+    void setStepHook(std::function<void()> hook) { stepHook_ = std::move(hook); }
     // One simulation step only (window mode's single step).
     void singleStep();
     // Back to the scene's initial state (with the scene's current settings).
@@ -82,6 +87,8 @@ public:
     const std::vector<BubbleEventRow>& frameEvents() const { return frameEvents_; }
     std::uint64_t totalEvents() const { return totalEvents_; }
     nlohmann::json statsJson() const;
+    // Energy, speeds and density error against the plausible range (headless runs).
+    Plausibility& plausibility() { return *plausibility_; }
     std::size_t particleCount() const;
     std::size_t airParticleCount() const;
     std::size_t bubbleCount() const;
@@ -113,6 +120,8 @@ private:
     sph::Simulation* sim_ = nullptr;
     sph::twophase::TwoPhaseModule* twoPhaseModule_ = nullptr;
 #endif
+    std::unique_ptr<Plausibility> plausibility_;
+    std::function<void()> stepHook_;
     std::vector<BubbleEventRow> frameEvents_;
     std::uint64_t totalEvents_ = 0;
     // Density error over the run (liquid): mean of per-step averages, maximum.

@@ -3,6 +3,11 @@
 # tests (tests/bench) link and which other tests may reuse (StabilityClassifier.h,
 # Pareto.h, CaseRunner.h).
 find_package(CLI11 CONFIG REQUIRED)
+# The stability classifier alone (no module dependency): the sandbox app links it
+# too, for the verdict in its metrics.json.
+add_library(mn_bench_stability STATIC StabilityClassifier.cpp)
+target_include_directories(mn_bench_stability PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mn_bench_stability PRIVATE minnaert::flags)
 add_library(mn_bench_sweep_core STATIC
   CaseRunner.cpp
   Csv.cpp
@@ -11,11 +16,10 @@ add_library(mn_bench_sweep_core STATIC
   ScalingSection.cpp
   Scenes.cpp
   SoundSection.cpp
-  StabilityClassifier.cpp
   StabilitySection.cpp
   SweepSection.cpp)
 target_include_directories(mn_bench_sweep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mn_bench_sweep_core PUBLIC minnaert::sph minnaert::flags)
+target_link_libraries(mn_bench_sweep_core PUBLIC mn_bench_stability minnaert::sph minnaert::flags)
 foreach(m bubbles audio surface)
   string(TOUPPER ${m} M)
   if(TARGET minnaert_${m})

@@ -38,7 +38,10 @@ struct Range {
 
 class ConfigReader {
 public:
-    // Parses a file; a syntax error names the file, line and column.
+    // The largest scene file fromFile reads [bytes]; a larger one is refused unread.
+    static constexpr std::size_t kMaxFileBytes = std::size_t(1) << 20;
+    // Parses a file; a syntax error names the file, line and column. Only a regular
+    // file up to kMaxFileBytes is read (a directory, device or FIFO is refused).
     static ConfigReader fromFile(const std::string& path);
     static ConfigReader fromString(const std::string& text, const std::string& source = "<string>");
     ConfigReader(std::shared_ptr<const nlohmann::json> root, const nlohmann::json* node,

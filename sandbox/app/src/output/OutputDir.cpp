@@ -48,9 +48,11 @@ void OutputDir::clearPrevious() const {
             if (ext == ".png" || ext == ".vtu" || ext == ".tmp") fs::remove(e.path(), ec);
         }
     }
-    for (const char* name : {"sound.wav", "trace.json", "metrics.json", "bubble_events.csv",
-                             "particles.pvd", "run.mp4"})
+    for (const char* name : {"sound.wav", "sound_report.json", "trace.json", "metrics.json",
+                             "bubble_events.csv", "particles.pvd", "run.mp4"}) {
         fs::remove(fs::path(dir_) / name, ec);
+        fs::remove(fs::path(dir_) / (std::string(name) + ".tmp"), ec);  // left by a killed run
+    }
 }
 
 }  // namespace mn::app

@@ -1,6 +1,7 @@
 #include "PngWriter.h"
 
 #include <cstring>
+#include <ostream>
 #include <vector>
 
 #include <stb_image_write.h>
@@ -25,10 +26,16 @@ void writePng(const std::string& path, int width, int height, std::span<const st
                         rgba.data() + stride * std::size_t(height - 1 - y), stride);
         pixels = flipped.data();
     }
-    const std::string tmp = path + ".tmp";
-    if (!stbi_write_png(tmp.c_str(), width, height, 4, pixels, int(stride)))
-        throw OutputError(tmp + ": cannot write PNG");
-    commitFile(tmp, path);
+    // Encoded in memory, then written and checked like every other file: stb's own
+    // file writer ignores write errors (a full disk left a truncated PNG).
+    std::vector<char> png;
+    auto append = [](void* context, void* data, int size) {
+        auto* v = static_cast<std::vector<char>*>(context);
+        v->insert(v->end(), static_cast<const char*>(data), static_cast<const char*>(data) + size);
+    };
+    if (!stbi_write_png_to_func(append, &png, width, height, 4, pixels, int(stride)))
+        throw OutputError(path + ": cannot encode PNG");
+    writeFileAtomically(path, [&](std::ostream& out) { out.write(png.data(), std::streamsize(png.size())); });
 }
 
 }  // namespace mn::app
