@@ -28,7 +28,7 @@ mn_add_test(test_sandbox_fuzz
     OutputChecks.cpp
     test_fuzz.cpp
   LIBS mn_sandbox_core
-  LABELS "sandbox;fuzz")
+  LABELS fuzz)
 add_dependencies(test_sandbox_fuzz minnaert-sandbox)
 target_compile_definitions(test_sandbox_fuzz PRIVATE
   MN_SANDBOX_EXE="$<TARGET_FILE:minnaert-sandbox>"
