@@ -16,4 +16,9 @@ if(MN_BUILD_APP AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
   add_subdirectory(app)
   # bench_scene runs scenes as the app does (it links the app's core library).
   add_subdirectory(bench/scene)
+  # bench_audio --loaded runs a scene as the app does, feeding its live sound.
+  if(TARGET bench_audio)
+    target_link_libraries(bench_audio PRIVATE mn_sandbox_core)
+    target_compile_definitions(bench_audio PRIVATE MN_BENCH_AUDIO_LOADED=1)
+  endif()
 endif()

@@ -12,9 +12,11 @@ mn_add_module(audio
     src/AudioOutput.cpp
     src/AudioStream.cpp
     src/LatencyHistogram.cpp
+    src/LiveClock.cpp
     src/Limiter.cpp
     src/Mixer.cpp
     src/OpenAlOutput.cpp
+    src/PacedOutput.cpp
     src/PopModel.cpp
     src/Realtime.cpp
     src/SdlOutput.cpp

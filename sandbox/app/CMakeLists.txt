@@ -15,6 +15,7 @@ pkg_check_modules(MN_APP_EBUR128 REQUIRED IMPORTED_TARGET libebur128)
 
 add_library(mn_sandbox_core STATIC
   src/AppOptions.cpp
+  src/AudioLoadRun.cpp
   src/AudioPipeline.cpp
   src/BubblePipeline.cpp
   src/Display.cpp

@@ -8,6 +8,7 @@ mn_add_test(test_audio
     test_outputs.cpp
     test_config.cpp
     test_realtime.cpp
+    test_load.cpp
   LIBS minnaert::audio OpenAL::OpenAL ${CMAKE_DL_LIBS}
   LABELS audio)
 target_include_directories(test_audio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -13,7 +13,10 @@ TEST_CASE("audio.config: defaults when the section is absent") {
     CHECK(c.output == OutputKind::Sdl);
     CHECK(c.sampleRate == 48000);
     CHECK(c.voices == 1024);
-    CHECK(c.latency == doctest::Approx(0.010));
+    CHECK(c.latency == doctest::Approx(0.012));
+    CHECK(c.bufferFrames == 512);
+    CHECK(c.threadPriority == ThreadPriority::Realtime);
+    CHECK(c.realtimePriority == 70);
     CHECK(c.limiter.enabled);
     CHECK(c.interpolation == Interpolation::Linear);
     scene.finish();
@@ -37,6 +40,23 @@ TEST_CASE("audio.config: fields are read, nested limiter and pops") {
     REQUIRE(c.popFiles.size() == 1);
     CHECK(c.popFiles[0].path == "pops/a.wav");
     CHECK(c.popFiles[0].naturalFrequency == doctest::Approx(900.0f));
+}
+
+TEST_CASE("audio.config: the live audio thread's priority and the paced device") {
+    ConfigReader scene = ConfigReader::fromString(
+        R"({"audio": {"output": "paced", "threadPriority": "raised", "realtimePriority": 40}})", "scene.json");
+    const AudioConfig c = readAudioConfig(scene);
+    CHECK(c.output == OutputKind::Paced);
+    CHECK(std::string(outputName(c.output)) == "paced");
+    CHECK(c.threadPriority == ThreadPriority::Raised);
+    CHECK(c.realtimePriority == 40);
+    auto read = [](const char* text) {
+        ConfigReader s = ConfigReader::fromString(text, "scene.json");
+        return readAudioConfig(s);
+    };
+    CHECK_THROWS_WITH_AS(read(R"({"audio": {"threadPriority": "max"}})"), doctest::Contains("realtime"), ConfigError);
+    CHECK_THROWS_WITH_AS(read(R"({"audio": {"realtimePriority": 120}})"), doctest::Contains("realtimePriority"),
+                         ConfigError);
 }
 
 TEST_CASE("audio.config: errors name the file and field") {

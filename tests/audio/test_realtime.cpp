@@ -13,6 +13,7 @@
 
 #include "AudioTestUtil.h"
 #include "minnaert/audio/AudioStream.h"
+#include "minnaert/audio/PacedOutput.h"
 #include "minnaert/audio/Realtime.h"
 #include "minnaert/audio/SdlOutput.h"
 #include "minnaert/audio/WavRecorder.h"
@@ -162,6 +163,26 @@ TEST_CASE("audio.realtime: the SDL callback (dummy driver) never allocates or lo
 #if MN_TRACE_ENABLED
     CHECK(trace.recordedEvents() >= 3 * 20);
 #endif
+}
+
+TEST_CASE("audio.realtime: the paced device's thread never allocates or locks inside render, at its priority") {
+    AudioConfig c = testConfig();
+    AudioStream stream(c, WaveBank::makeDefault(c));
+    PacedOutput out(stream);
+    const auto allocBefore = gCallbackAllocations.load();
+    const auto locksBefore = gCallbackLocks.load();
+    out.start();
+    for (int i = 0; i < 30; ++i) {
+        stream.push(tone(0.005 * i, 300.0f + 30 * i, 50.0f, 0.3f));
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    for (int i = 0; i < 300 && stream.stats().callbacks < 40; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    out.stop();
+    CHECK(stream.stats().callbacks >= 40);
+    CHECK(stream.stats().mixer.started == 30);
+    CHECK(gCallbackAllocations.load() == allocBefore);
+    CHECK(gCallbackLocks.load() == locksBefore);
 }
 
 #endif  // not sanitized

@@ -56,16 +56,18 @@ TEST_CASE("audio.stream: push-to-first-sample latency stays within latency + one
     CHECK(h.max() <= c.latency + period + 1e-4);
     CHECK(stream.stats().mixer.late == 0);
     CHECK(stream.stats().reanchors == 0);
-    // The first event waited 4.6 ms for its callback; the jitter correction removed that
-    // from the mapping once (after 0.5 s), so from then on every event plays exactly
-    // `latency` after its push.
-    CHECK(stream.stats().clockCorrections == 1);
+    // The first event waited 4.6 ms for its callback; the mapping was anchored on where it
+    // was due (push + latency), not on that callback, so every event plays exactly
+    // `latency` after its push and no correction was needed.
+    CHECK(stream.stats().clockCorrections == 0);
+    CHECK(h.quantile(0.99) < c.latency + 2 * LatencyHistogram::kBinSeconds);
     CHECK(h.quantile(0.5) < c.latency + 2 * LatencyHistogram::kBinSeconds);
 }
 
 TEST_CASE("audio.stream: events keep their simulation-time spacing sample-exactly") {
     AudioConfig c = testConfig();
     AudioStream stream(c, std::make_shared<WaveBank>());
+    stream.setClock(&fakeClock);  // pushed and rendered at the same moment
     // Two events 12.3456 ms apart in simulation time, pushed together.
     stream.push(tone(1.0, 1000.0f, 0.0f, 0.2f));
     stream.push(tone(1.0123456, 1000.0f, 0.0f, 0.2f));
@@ -84,8 +86,7 @@ TEST_CASE("audio.stream: a simulation restart (time jumps back) re-anchors inste
     stream.push(tone(5.0, 1000.0f, 50.0f, 0.2f));
     stream.render(out.data(), 256);
     stream.push(tone(0.0, 1000.0f, 50.0f, 0.2f));  // restart
-    stream.render(out.data(), 256);
-    stream.render(out.data(), 256);
+    for (int b = 0; b < 4; ++b) stream.render(out.data(), 256);
     CHECK(stream.stats().reanchors == 1);
     CHECK(stream.stats().mixer.started == 2);
 }

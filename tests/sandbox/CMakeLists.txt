@@ -12,6 +12,7 @@ mn_add_test(test_sandbox
     test_graph_doc.cpp
     test_behaviour.cpp
     test_audio_pipeline.cpp
+    test_audio_load.cpp
   LIBS mn_sandbox_core
   LABELS sandbox)
 add_dependencies(test_sandbox minnaert-sandbox)

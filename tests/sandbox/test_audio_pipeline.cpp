@@ -202,7 +202,9 @@ TEST_CASE("audio pipeline: the offline audio thread records its lane, named audi
         tc.eventsPerThread = 4096;
         Trace trace(tc);
         { MN_TRACE_ZONE(&trace, "main"); }  // the main thread's lane first
-        AudioPipeline a(sceneFor(p), AudioPipeline::Mode::Offline, &trace);
+        Scene scene = sceneFor(p);
+        scene.modules.audio.bufferFrames = 256;
+        AudioPipeline a(scene, AudioPipeline::Mode::Offline, &trace);
         run(a, {bubble(0.05, -1, 0, 0)}, 0.25);  // 15 frames of 800 samples
         a.stop();  // the audio thread gone: the trace may be written
         std::ostringstream json;

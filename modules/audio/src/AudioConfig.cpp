@@ -29,6 +29,7 @@ void AudioConfig::validate() const {
     require(limiter.ceiling > limiter.threshold && limiter.ceiling <= 1, "limiter.ceiling",
             "must be in (threshold, 1]");
     require(limiter.release > 0, "limiter.release", "must be > 0 s");
+    require(realtimePriority >= 1 && realtimePriority <= 99, "realtimePriority", "must be in [1, 99]");
 }
 
 const char* outputName(OutputKind kind) {
@@ -37,6 +38,7 @@ const char* outputName(OutputKind kind) {
         case OutputKind::Sdl: return "sdl";
         case OutputKind::OpenAl: return "openal";
         case OutputKind::Wav: return "wav";
+        case OutputKind::Paced: return "paced";
     }
     return "?";
 }
@@ -62,10 +64,11 @@ bool interpolationFromName(const std::string& name, Interpolation& mode) {
 AudioConfig readAudioConfig(ConfigReader& scene) {
     AudioConfig c;
     ConfigReader a = scene.object("audio");
-    const std::string out = a.choice("output", "sdl", {"sdl", "openal", "wav", "none"});
+    const std::string out = a.choice("output", "sdl", {"sdl", "openal", "wav", "paced", "none"});
     c.output = out == "none" ? OutputKind::None
              : out == "openal" ? OutputKind::OpenAl
              : out == "wav" ? OutputKind::Wav
+             : out == "paced" ? OutputKind::Paced
                             : OutputKind::Sdl;
     c.voices = a.integer("voices", c.voices, {.min = 1, .max = 65536});
     c.sampleRate = a.integer("sampleRate", c.sampleRate, {.min = 8000, .max = 192000});
@@ -82,6 +85,9 @@ AudioConfig readAudioConfig(ConfigReader& scene) {
     c.pendingCapacity = a.integer("pendingCapacity", c.pendingCapacity, {.min = 1, .max = 1 << 24});
     c.hrtf = a.boolean("hrtf", c.hrtf);
     c.openalLoopback = a.boolean("openalLoopback", c.openalLoopback);
+    threadPriorityFromName(a.choice("threadPriority", "realtime", {"realtime", "raised", "normal"}),
+                           c.threadPriority);
+    c.realtimePriority = a.integer("realtimePriority", c.realtimePriority, {.min = 1, .max = 99});
     c.wavPath = a.string("wavPath", c.wavPath);
     c.recordPath = a.string("record", c.recordPath);
     // "pops": [{"file": "pop.wav", "frequency": 2000}] (frequency: the pitch the recording has, Hz; 0 = unknown)

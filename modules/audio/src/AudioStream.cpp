@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "minnaert/audio/Realtime.h"
 #include "minnaert/audio/WavRecorder.h"
@@ -85,12 +86,16 @@ void AudioStream::render(float* out, int frames) {
         const std::size_t room = std::min(scratchSize_, std::size_t(config_.pendingCapacity) - mixer_.pending());
         const std::size_t n = events_.pop(std::span<VoiceEvent>(scratch_.get(), room));
         const double latencyNs = config_.latency * 1e9;
+        // Late ones (mapped before this block) play at once, keeping their spacing.
+        double earliest = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < n; ++i) earliest = std::min(earliest, scratch_[i].time);
+        if (n > 0) simClock_.beginBatch(earliest, blockStart);
         for (std::size_t i = 0; i < n; ++i) {
             const VoiceEvent& e = scratch_[i];
-            // Where push + latency falls on this block's clock (for the jitter correction).
-            const double ideal = e.pushTimeNs != 0
-                                     ? double(blockStart) + (double(e.pushTimeNs - t0) + latencyNs) * sr * 1e-9
-                                     : std::nan("");
+            // Where due (or push) + latency falls on this block's clock (for the jitter correction).
+            const std::int64_t due = e.dueTimeNs != 0 ? e.dueTimeNs : e.pushTimeNs;
+            const double ideal = due != 0 ? double(blockStart) + (double(due - t0) + latencyNs) * sr * 1e-9
+                                          : std::nan("");
             mixer_.schedule(e, simClock_.place(e.time, blockStart, ideal));
         }
         simClock_.endBlock(blockStart);
@@ -100,11 +105,13 @@ void AudioStream::render(float* out, int frames) {
         mixer_.render(out, frames, listener_);
     }
 
-    // Latency: push -> the wall time of the voice's first sample in this buffer.
+    // Latency: due (or push) -> the wall time of the voice's first sample in this buffer.
     for (const VoiceStart& s : mixer_.startsInLastRender()) {
         if (s.pushTimeNs == 0) continue;
-        const double first = double(t0 - s.pushTimeNs) * 1e-9 + double(s.sample - blockStart) / sr;
-        latency_.record(first);
+        const double inBuffer = double(s.sample - blockStart) / sr;
+        const std::int64_t due = s.dueTimeNs != 0 ? s.dueTimeNs : s.pushTimeNs;
+        latency_.record(double(t0 - due) * 1e-9 + inBuffer);
+        pushLatency_.record(double(t0 - s.pushTimeNs) * 1e-9 + inBuffer);
     }
     if (recorder_) recorder_->write(out, frames);
 
@@ -117,11 +124,12 @@ void AudioStream::render(float* out, int frames) {
     if (took > period) overruns_.fetch_add(1, std::memory_order_relaxed);
     reanchors_.store(simClock_.reanchors(), std::memory_order_relaxed);
     corrections_.store(simClock_.corrections(), std::memory_order_relaxed);
+    lateShifts_.store(simClock_.lateShifts(), std::memory_order_relaxed);
     started_.store(m.started, std::memory_order_relaxed);
     stolen_.store(m.stolen, std::memory_order_relaxed);
     culled_.store(m.culled, std::memory_order_relaxed);
     ended_.store(m.ended, std::memory_order_relaxed);
-    late_.store(m.late, std::memory_order_relaxed);
+    late_.store(m.late + simClock_.late(), std::memory_order_relaxed);
     pendingFull_.store(m.pendingFull, std::memory_order_relaxed);
     hardCuts_.store(m.hardCuts, std::memory_order_relaxed);
     released_.store(m.released, std::memory_order_relaxed);
@@ -145,6 +153,7 @@ StreamStats AudioStream::stats() const {
     s.overruns = overruns_.load(r);
     s.reanchors = reanchors_.load(r);
     s.clockCorrections = corrections_.load(r);
+    s.lateShifts = lateShifts_.load(r);
     s.recorderDropped = recorder_ ? recorder_->framesDropped() : 0;
     s.callbackLastSeconds = cbLast_.load(r);
     s.callbackMeanSeconds = cbMean_.load(r);

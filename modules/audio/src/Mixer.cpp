@@ -252,7 +252,8 @@ void Mixer::startVoice(const VoiceEvent& e, int frameOffset, const Listener& lis
         std::push_heap(stealHeap_.begin(), stealHeap_.end(),
                        [](const std::pair<float, int>& a, const std::pair<float, int>& b) { return a.first > b.first; });
     }
-    if (startCount_ < starts_.size()) starts_[startCount_++] = VoiceStart{e.pushTimeNs, position_ + frameOffset};
+    if (startCount_ < starts_.size())
+        starts_[startCount_++] = VoiceStart{e.pushTimeNs, position_ + frameOffset, e.dueTimeNs};
 }
 
 void Mixer::startDue(std::int64_t blockEnd, const Listener& listener) {

@@ -1,10 +1,12 @@
 #include "minnaert/audio/OpenAlOutput.h"
+#include "minnaert/audio/Realtime.h"
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <limits>
 #include <thread>
 #include <vector>
 
@@ -57,6 +59,7 @@ struct OpenAlOutput::Impl {
     std::int64_t now = 0;               // output samples rendered (loopback) / elapsed (device)
     std::int64_t startNs = 0;
     std::atomic<bool> running{false};
+    std::atomic<long> tid{0};  // the consumer thread (update thread or SDL callback), for its priority
     std::thread thread;
     SDL_AudioDeviceID sdlDevice = 0;  // loopback played live through SDL
     OpenAlOutput* owner = nullptr;
@@ -250,6 +253,9 @@ struct OpenAlOutput::Impl {
         for (;;) {
             const std::size_t room = std::min(scratch.size(), pending.capacity() - pending.size());
             const std::size_t n = stream.popEvents(std::span<VoiceEvent>(scratch.data(), room));
+            double earliest = std::numeric_limits<double>::infinity();
+            for (std::size_t i = 0; i < n; ++i) earliest = std::min(earliest, scratch[i].time);
+            if (n > 0) clock.beginBatch(earliest, now);  // late ones at once, keeping their spacing
             for (std::size_t i = 0; i < n; ++i) pending.push_back({clock.place(scratch[i].time, now), scratch[i]});
             if (n < scratch.size() || room == 0) break;
         }
@@ -327,7 +333,10 @@ void OpenAlOutput::start() {
         want.samples = std::uint16_t(c.bufferFrames);
         want.userdata = this;
         want.callback = [](void* user, std::uint8_t* s, int bytes) {
-            static_cast<OpenAlOutput*>(user)->renderLoopback(reinterpret_cast<float*>(s), bytes / int(2 * sizeof(float)));
+            auto* self = static_cast<OpenAlOutput*>(user);
+            if (self->impl_->tid.load(std::memory_order_relaxed) == 0)
+                self->impl_->tid.store(currentThreadId(), std::memory_order_release);
+            self->renderLoopback(reinterpret_cast<float*>(s), bytes / int(2 * sizeof(float)));
         };
         impl_->sdlDevice = SDL_OpenAudioDevice(nullptr, 0, &want, &have, 0);
         if (!impl_->sdlDevice) {
@@ -336,6 +345,7 @@ void OpenAlOutput::start() {
             throw AudioDeviceError("OpenAL loopback via SDL: cannot open an output device (" + why + ")");
         }
         SDL_PauseAudioDevice(impl_->sdlDevice, 0);
+        applyPriorityWhenSeen(impl_->tid, impl_->stream.config());
         return;
     }
     if (impl_->running.exchange(true)) return;
@@ -343,6 +353,7 @@ void OpenAlOutput::start() {
     impl_->thread = std::thread([this] {
         Impl& m = *impl_;
         const double sr = m.stream.config().sampleRate;
+        m.tid.store(currentThreadId(), std::memory_order_release);
         alcMakeContextCurrent(m.context);
         while (m.running.load(std::memory_order_acquire)) {
             Trace* trace = m.stream.trace() && m.stream.trace()->enabled() ? m.stream.trace() : nullptr;
@@ -358,6 +369,7 @@ void OpenAlOutput::start() {
             std::this_thread::sleep_for(std::chrono::microseconds(2500));
         }
     });
+    applyPriorityWhenSeen(impl_->tid, impl_->stream.config());
 }
 
 void OpenAlOutput::stop() {
@@ -399,7 +411,8 @@ std::string OpenAlOutput::description() const {
     const char* name = alcGetString(impl_->device, ALC_DEVICE_SPECIFIER);
     return std::string("OpenAL Soft ") + (impl_->loopback ? "loopback" : "device") + " (" + (name ? name : "?") +
            ", " + std::to_string(impl_->st.sources) + " sources, HRTF " +
-           (impl_->st.hrtf ? "on: " + impl_->st.hrtfName : std::string("off")) + ")";
+           (impl_->st.hrtf ? "on: " + impl_->st.hrtfName : std::string("off")) +
+           (priority_.applied ? ", audio thread " + priority_.text() : std::string()) + ")";
 }
 
 }  // namespace mn::audio

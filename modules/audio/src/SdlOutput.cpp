@@ -3,6 +3,7 @@
 #include <SDL.h>
 
 #include "minnaert/audio/AudioStream.h"
+#include "minnaert/audio/Realtime.h"
 
 namespace mn::audio {
 
@@ -39,17 +40,23 @@ SdlOutput::~SdlOutput() {
 
 void SdlOutput::callback(void* user, std::uint8_t* stream, int bytes) {
     auto* self = static_cast<SdlOutput*>(user);
+    // Once: the thread id, for start() to set this thread's priority (a syscall on the first call only).
+    if (self->tid_.load(std::memory_order_relaxed) == 0)
+        self->tid_.store(currentThreadId(), std::memory_order_release);
     self->stream_.render(reinterpret_cast<float*>(stream), bytes / int(2 * sizeof(float)));
 }
 
-void SdlOutput::start() { SDL_PauseAudioDevice(device_, 0); }
+void SdlOutput::start() {
+    SDL_PauseAudioDevice(device_, 0);
+    applyPriorityWhenSeen(tid_, stream_.config());
+}
 void SdlOutput::stop() {
     if (device_) SDL_PauseAudioDevice(device_, 1);
 }
 
 std::string SdlOutput::description() const {
     return "SDL2 audio (driver " + driver_ + ", " + std::to_string(rate_) + " Hz, " + std::to_string(frames_) +
-           " frames per callback)";
+           " frames per callback, audio thread " + priority_.text() + ")";
 }
 
 }  // namespace mn::audio

@@ -10,7 +10,9 @@ SimClock::SimClock(int sampleRate, double latency, double maxLead, int bufferFra
       latency_(std::llround(latency * sampleRate)),
       maxLead_(std::llround(maxLead * sampleRate)),
       lateTolerance_(std::max<std::int64_t>(maxLead_, bufferFrames)),
-      threshold_(std::max(16, bufferFrames / 4)),
+      // The smallest error worth a correction: a quarter buffer, at most 0.5 ms (the estimate is
+      // the window's minimum, so the callback's own jitter does not move it).
+      threshold_(std::max(16, std::min(bufferFrames / 4, sampleRate / 2000))),
       window_(sampleRate / 2) {}
 
 void SimClock::anchor(std::int64_t offset) {
@@ -19,13 +21,36 @@ void SimClock::anchor(std::int64_t offset) {
     locked_ = true;
 }
 
+void SimClock::beginBatch(double earliestSimTime, std::int64_t blockStart) {
+    shifted_ = false;
+    if (locked_ || !anchored_ || !std::isfinite(earliestSimTime)) return;
+    const std::int64_t at = std::llround(earliestSimTime * sampleRate_) + offset_;
+    if (at >= blockStart || at < blockStart - lateTolerance_) return;  // on time, or a re-anchor in place()
+    batchOffset_ = offset_;
+    shifted_ = true;
+    offset_ += blockStart - at;
+    ++shifts_;
+    windowStart_ = blockStart;
+    minError_ = 1e300;
+}
+
 std::int64_t SimClock::place(double simTime, std::int64_t blockStart, double idealSample) {
     const std::int64_t s = std::llround(simTime * sampleRate_);
     if (locked_) return s + offset_;
+    if (shifted_ && s + batchOffset_ < blockStart) ++late_;
     std::int64_t at = s + offset_;
-    if (!anchored_ || at < blockStart - lateTolerance_ || at > blockStart + latency_ + maxLead_) {
+    // Too early: more than maxLead after where it is due (its ideal sample), or, without one,
+    // after this block's start + latency.
+    const bool early = std::isfinite(idealSample) ? double(at) > idealSample + double(maxLead_)
+                                                  : at > blockStart + latency_ + maxLead_;
+    if (!anchored_ || at < blockStart - lateTolerance_ || early) {
         if (anchored_) ++reanchors_;
-        offset_ = blockStart + latency_ - s;
+        shifted_ = false;
+        // On the event's ideal sample when it is known and still ahead, else latency after this block.
+        const std::int64_t target = std::isfinite(idealSample) && idealSample >= double(blockStart)
+                                        ? std::llround(idealSample)
+                                        : blockStart + latency_;
+        offset_ = target - s;
         anchored_ = true;
         at = s + offset_;
         windowStart_ = blockStart;

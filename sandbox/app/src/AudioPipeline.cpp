@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
+#include <thread>
 
 #include <minnaert/engine/Config.h>
 
@@ -26,7 +28,10 @@
 #include <minnaert/audio/AudioOutput.h>
 #include <minnaert/audio/AudioStream.h>
 #include <minnaert/audio/Limiter.h>
+#include <minnaert/audio/LiveClock.h>
 #include <minnaert/audio/OpenAlOutput.h>
+#include <minnaert/audio/PacedOutput.h>
+#include <minnaert/audio/Realtime.h>
 #include <minnaert/audio/SdlOutput.h>
 #include <minnaert/audio/WaveBank.h>
 #endif
@@ -114,6 +119,7 @@ struct AudioPipeline::Impl {
     std::unique_ptr<audio::Limiter> limiter;     // offline OpenAL: the mixer's limiter on its output
     std::atomic<std::uint64_t> limited{0};       // its limitedFrames (written by the audio thread)
     std::vector<audio::VoiceEvent> events, releases;
+    audio::LiveClock live;  // live: when each frame's events are due
     bool muted = false;
 
     audio::OpenAlOutput* openal() const { return dynamic_cast<audio::OpenAlOutput*>(output.get()); }
@@ -121,6 +127,35 @@ struct AudioPipeline::Impl {
 #else
 struct AudioPipeline::Impl {};
 #endif
+
+std::string WorkerPolicy::text() const {
+    const unsigned n = workers == 0 ? hardware : workers;
+    std::string s = "workers " + std::to_string(n) + " of " + std::to_string(hardware) + " hardware threads";
+    if (!liveSound) return s + " (no live sound)";
+    s += "; live sound: audio thread " + audioThread;
+    if (reserved) s += "; one core left to the audio thread";
+    return s;
+}
+
+WorkerPolicy liveWorkerPolicy(const Scene& scene, bool liveSound) {
+    WorkerPolicy w;
+    w.hardware = std::max(1u, std::thread::hardware_concurrency());
+    w.workers = unsigned(std::max(0, scene.run.threads));  // 0: all (makeJobSystem)
+#if MN_HAVE_AUDIO
+    const audio::AudioConfig& c = scene.modules.audio;
+    w.liveSound = liveSound && c.output != audio::OutputKind::None;
+    if (!w.liveSound) return w;
+    const audio::PriorityResult p = audio::probeThreadPriority(c.threadPriority, c.realtimePriority);
+    w.audioThread = p.text();
+    if (w.workers == 0 && !p.realtime() && w.hardware > 1) {
+        w.workers = w.hardware - 1;
+        w.reserved = true;
+    }
+#else
+    (void)liveSound;
+#endif
+    return w;
+}
 
 AudioPipeline::AudioPipeline(const Scene& scene, Mode mode, Trace* trace) : mode_(mode) {
     impl_ = std::make_unique<Impl>();
@@ -162,6 +197,7 @@ void AudioPipeline::reset(Trace* trace) {
     a.output.reset();
     a.stream = std::make_unique<audio::AudioStream>(a.config, a.bank);
     a.stream->setTrace(trace);
+    a.live = audio::LiveClock(a.config.maxLead);
     if (mode_ == Mode::Offline) {
         // Sample n is simulation time n / sampleRate exactly (no latency offline).
         a.stream->simClock().anchor(0);
@@ -268,6 +304,20 @@ void AudioPipeline::push(std::span<BubbleEventRow> rows) {
                                              : double(table.length()) / table.sampleRate();
         spans_.push_back({r.time, r.time + length});
     }
+    if (mode_ == Mode::Live) {
+        // Live, the frame's events are due from the moment it is handed over, at their spacing in
+        // simulation time, whether the simulation keeps pace with the wall clock or not (LiveClock).
+        double earliest = std::numeric_limits<double>::infinity();
+        for (const audio::VoiceEvent& e : a.releases) earliest = std::min(earliest, e.time);
+        if (!a.muted)
+            for (const audio::VoiceEvent& e : a.events) earliest = std::min(earliest, e.time);
+        a.live.beginFrame(earliest, a.stream->now());
+        for (std::vector<audio::VoiceEvent>* list : {&a.releases, &a.events})
+            for (audio::VoiceEvent& e : *list) {
+                e.dueTimeNs = a.live.dueNs(e.time);
+                e.time = double(e.dueTimeNs) * 1e-9;  // the stream's time base: its clock
+            }
+    }
     if (!a.releases.empty()) a.stream->push(std::span<const audio::VoiceEvent>(a.releases));
     if (a.muted || a.events.empty()) {
         spans_.clear();
@@ -329,6 +379,54 @@ std::uint64_t AudioPipeline::voicesStarted() const {
     if (impl_->stream) return impl_->stream->stats().mixer.started;
 #endif
     return 0;
+}
+
+AudioPipeline::LiveFigures AudioPipeline::liveFigures() const {
+    LiveFigures f;
+#if MN_HAVE_AUDIO
+    const Impl& a = *impl_;
+    if (mode_ != Mode::Live || !a.output || !a.stream) return f;
+    f.live = true;
+    f.device = a.output->description();
+    f.priority = a.output->priority().text();
+    f.bufferSeconds = a.config.bufferFrames / double(a.config.sampleRate);
+    f.latencySeconds = a.config.latency;
+    const audio::StreamStats s = a.stream->stats();
+    f.callbacks = s.callbacks;
+    f.lateCallbacks = s.underruns;
+    f.overruns = s.overruns;
+    f.eventsPushed = s.eventsPushed;
+    f.eventsDropped = s.eventsDropped;
+    f.voicesStarted = s.mixer.started;
+    f.late = s.mixer.late;
+    f.lateShifts = s.lateShifts;
+    f.reanchors = s.reanchors;
+    f.clockCorrections = s.clockCorrections;
+    f.pendingFull = s.mixer.pendingFull;
+    f.framesBehind = a.live.behind();
+    f.framesAhead = a.live.ahead();
+    const audio::LatencyHistogram& h = a.stream->latency();
+    const audio::LatencyHistogram& p = a.stream->pushLatency();
+    f.latencyCount = h.count();
+    f.latencyP50 = h.quantile(0.5);
+    f.latencyP99 = h.quantile(0.99);
+    f.latencyMax = h.max();
+    f.pushP50 = p.quantile(0.5);
+    f.pushP99 = p.quantile(0.99);
+    f.pushMax = p.max();
+    f.callbackMean = s.callbackMeanSeconds;
+    f.callbackMax = s.callbackMaxSeconds;
+    if (const auto* paced = dynamic_cast<const audio::PacedOutput*>(a.output.get())) {
+        const audio::PacedStats ps = paced->stats();
+        f.paced = true;
+        f.xruns = ps.xruns;
+        f.wakeMax = ps.wakeMaxSeconds;
+        f.wakeP99 = ps.wakeP99Seconds;
+        f.wakeP999 = ps.wakeP999Seconds;
+        f.wakesOver1ms = ps.wakesOver1ms;
+    }
+#endif
+    return f;
 }
 
 std::uint64_t AudioPipeline::limitedFrames() const {

@@ -18,7 +18,14 @@
 //     play the next frame's events late. With bufferFrames a multiple of the
 //     mixer's 256-frame block this gives the same samples as one call per frame.
 //   Live (window): an SDL2 output pulls the stream from its callback thread
-//     (or OpenAL, as audio.output says).
+//     (or OpenAL, or the clock-paced device, as audio.output says). Each
+//     frame's events are due from the moment push() hands them over, at their
+//     spacing in simulation time (audio::LiveClock), so a simulation slower or
+//     faster than real time neither makes them late nor piles them up; the
+//     stream plays each `latency` after it is due. The audio thread gets the
+//     priority policy (audio.threadPriority: SCHED_FIFO where allowed), and
+//     the run's worker count leaves it a core where that is refused
+//     (liveWorkerPolicy).
 // Either thread records its zones into the Trace given (the engine's).
 // Without the audio module the pipeline renders silence of the right length.
 #include <cstdint>
@@ -36,6 +43,21 @@ class Trace;
 namespace mn::app {
 
 struct Scene;
+
+// How many workers a run's job system gets, and why (docs/AUDIO.md "Under load"):
+// the scene's `threads` (0: every hardware thread), except that with live sound
+// and `threads` 0, when the audio thread cannot have real-time priority here
+// (probed), one hardware thread is left to it. With SCHED_FIFO the audio thread
+// preempts the workers, and every core works.
+struct WorkerPolicy {
+    unsigned workers = 0;   // for makeJobSystem (0: every hardware thread)
+    unsigned hardware = 1;  // hardware threads
+    bool liveSound = false;
+    bool reserved = false;  // one hardware thread left to the audio thread
+    std::string audioThread;  // the priority the audio thread gets (live sound), as PriorityResult::text
+    std::string text() const;  // one line for --check and the run's start
+};
+WorkerPolicy liveWorkerPolicy(const Scene& scene, bool liveSound);
 
 class AudioPipeline {
 public:
@@ -83,6 +105,30 @@ public:
     // Output frames the limiter changed: the mixer's (MixerStats::limitedFrames), or offline
     // through OpenAL the one after it. 0 live through OpenAL (no limiter there).
     std::uint64_t limitedFrames() const;
+
+    // Live: how the audio path is holding up (the loaded benchmark, the window's panel).
+    struct LiveFigures {
+        bool live = false;              // a live output is running
+        std::string device, priority;   // description(); the audio thread's priority (PriorityResult::text)
+        double bufferSeconds = 0, latencySeconds = 0;
+        bool paced = false;             // the clock-paced device: xruns are known
+        std::uint64_t callbacks = 0, overruns = 0;
+        std::uint64_t xruns = 0;          // paced device: a buffer not ready when the device needed it (a dropout)
+        std::uint64_t lateCallbacks = 0;  // a callback started more than 1.5 periods after the previous one
+                                          // (StreamStats::underruns: a warning, a dropout only without queued buffers)
+        // Dropouts: the paced device's xruns; for another device (not observable) the late callbacks.
+        std::uint64_t underruns() const { return paced ? xruns : lateCallbacks; }
+        std::uint64_t eventsPushed = 0, eventsDropped = 0, voicesStarted = 0, late = 0, lateShifts = 0;
+        std::uint64_t reanchors = 0, clockCorrections = 0, pendingFull = 0;
+        std::uint64_t framesBehind = 0, framesAhead = 0;  // LiveClock: frames that started at hand-over / held back
+        std::uint64_t latencyCount = 0;
+        double latencyP50 = 0, latencyP99 = 0, latencyMax = 0;  // [s] due -> first sample handed to the device
+        double pushP50 = 0, pushP99 = 0, pushMax = 0;           // [s] push -> first sample
+        double callbackMean = 0, callbackMax = 0;               // [s]
+        double wakeMax = 0, wakeP99 = 0, wakeP999 = 0;          // [s] paced device: wake-up after its time
+        std::uint64_t wakesOver1ms = 0;
+    };
+    LiveFigures liveFigures() const;
 
     struct Impl;
 

@@ -21,7 +21,8 @@ namespace mn::app {
 
 SceneRunner::SceneRunner(const Scene& scene, AudioPipeline::Mode audio)
     : scene_(scene), audioMode_(audio) {
-    jobs_ = makeJobSystem(unsigned(scene_.run.threads));
+    // Live sound: one core left to the audio thread where it cannot have real-time priority.
+    jobs_ = makeJobSystem(liveWorkerPolicy(scene_, audio == AudioPipeline::Mode::Live).workers);
     build();
 }
 

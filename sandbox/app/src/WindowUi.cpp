@@ -127,6 +127,12 @@ void drawUi(UiState& ui, SceneRunner& runner) {
         ImGui::Text("bubble events %llu, active voices %zu",
                     static_cast<unsigned long long>(runner.totalEvents()), runner.audio().activeVoices());
         ImGui::Text("audio: %s", ui.audioDevice.c_str());
+        const AudioPipeline::LiveFigures live = runner.audio().liveFigures();
+        if (live.live)
+            ImGui::Text("sound: underruns %llu, late callbacks %llu, late events %llu, latency p99 %.1f ms",
+                        static_cast<unsigned long long>(live.underruns()),
+                        static_cast<unsigned long long>(live.lateCallbacks),
+                        static_cast<unsigned long long>(live.late), 1e3 * live.latencyP99);
         ImGui::Separator();
         ImGui::Text("frame %.2f ms: surface %.2f, render %.2f, bubbles %.2f", ui.frameMs, ui.surfaceMs,
                     ui.renderMs, ui.bubblesMs);

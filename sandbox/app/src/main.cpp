@@ -84,7 +84,8 @@ int main(int argc, char** argv) {
         }
         const Scene scene = loadScene(options.scene, &options);
         if (options.checkOnly) {
-            std::cout << describeScene(scene) << "\nscene OK\n";
+            std::cout << describeScene(scene) << "\n  window (live sound): "
+                      << liveWorkerPolicy(scene, true).text() << "\nscene OK\n";
             return kExitOk;
         }
         if (!options.printGraph.empty()) return printGraphs(scene, options.printGraph);

@@ -3,7 +3,21 @@
 // rendering speed. Prints figures and writes CSV (default out/bench/audio.csv).
 //
 //   bench_audio [--csv PATH] [--seconds S] [--quick] [--interpolation none|linear|cubic]
+//
+// Loaded mode (docs/AUDIO.md "Under load"): live sound fed by a real simulation
+// that keeps every worker busy, for S seconds of wall time (600 for the figure):
+//
+//   bench_audio --loaded [--seconds S] [--scene FILE] [--device paced|sdl] [--threads N]
+//               [--priority realtime|raised|normal] [--buffer FRAMES] [--latency SECONDS]
+//               [--label TEXT] [--csv PATH] [--strict]
+//
+// It prints underruns, xruns, late events and the latency from each event's due
+// moment to its first sample (p50/p99/max), and appends one row to the CSV
+// (default out/bench/audio_load.csv; sandbox/tools/audio_load_table.py makes the
+// docs table from it). --strict: exit 1 unless 0 underruns (paced device: buffers
+// it needed before the callback filled them), late events under 0.1 % and p99 <= 15 ms.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -19,8 +33,13 @@
 
 #include "minnaert/audio/AudioStream.h"
 #include "minnaert/audio/Mixer.h"
+#include "minnaert/audio/PacedOutput.h"
 #include "minnaert/audio/SdlOutput.h"
 #include "minnaert/audio/WavFileOutput.h"
+
+#if MN_BENCH_AUDIO_LOADED
+#include "AudioLoadRun.h"
+#endif
 
 using namespace mn;
 using namespace mn::audio;
@@ -96,7 +115,130 @@ MixResult measureMix(int voices, double audioSeconds, int bufferFrames, Interpol
 
 }  // namespace
 
+#if MN_BENCH_AUDIO_LOADED
+namespace {
+
+int loadedRun(int argc, char** argv) {
+    mn::app::AudioLoadOptions o;
+    o.seconds = 60;
+    std::string csv = "out/bench/audio_load.csv", label;
+    bool strict = false;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) {
+                std::fprintf(stderr, "bench_audio: %s needs a value\n", a.c_str());
+                std::exit(2);
+            }
+            return argv[++i];
+        };
+        if (a == "--loaded") continue;
+        else if (a == "--seconds") o.seconds = std::atof(value().c_str());
+        else if (a == "--scene") o.scene = value();
+        else if (a == "--device") o.device = value();
+        else if (a == "--threads") o.threads = std::atoi(value().c_str());
+        else if (a == "--priority") o.priority = value();
+        else if (a == "--buffer") o.bufferFrames = std::atoi(value().c_str());
+        else if (a == "--latency") o.latency = std::atof(value().c_str());
+        else if (a == "--label") label = value();
+        else if (a == "--csv") csv = value();
+        else if (a == "--strict") strict = true;
+        else {
+            std::fprintf(stderr, "usage: bench_audio --loaded [--seconds S] [--scene FILE] [--device paced|sdl] [--threads N]\n"
+                                 "       [--priority realtime|raised|normal] [--buffer FRAMES] [--latency SECONDS]\n"
+                                 "       [--label TEXT] [--csv PATH] [--strict]\n");
+            return 2;
+        }
+    }
+    o.report = [](double wall, const mn::app::AudioPipeline::LiveFigures& f) {
+        std::printf("  %6.0f s: callbacks %llu, underruns %llu, late callbacks %llu, events %llu, late %llu, p99 %.2f ms, max %.2f ms\n",
+                    wall, (unsigned long long)f.callbacks, (unsigned long long)f.underruns(),
+                    (unsigned long long)f.lateCallbacks, (unsigned long long)f.eventsPushed, (unsigned long long)f.late,
+                    1e3 * f.latencyP99, 1e3 * f.latencyMax);
+        std::fflush(stdout);
+    };
+    std::printf("== loaded: live sound fed by %s, every worker busy, %.0f s of wall time\n", o.scene.c_str(), o.seconds);
+    std::fflush(stdout);
+    mn::app::AudioLoadResult r;
+    try {
+        r = mn::app::runAudioLoad(o);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "bench_audio: %s\n", e.what());
+        return 1;
+    }
+    const auto& f = r.audio;
+    std::printf("device: %s\n%s\n", f.device.c_str(), r.policy.c_str());
+    std::printf("simulation: %s on %u workers, %.1f s simulated in %.1f s (x%.3f real time), %llu frames, %llu restarts\n",
+                r.scene.c_str(), r.workers, r.simulated, r.wall, r.simulated / r.wall, (unsigned long long)r.frames,
+                (unsigned long long)r.restarts);
+    std::printf("machine load (1-min average): %.2f at start, mean %.2f, max %.2f, %.2f at end, on %u hardware threads\n",
+                r.loadStart, r.loadMean, r.loadMax, r.loadEnd, r.hardware);
+    std::printf("callbacks %llu (mean %.1f us, max %.1f us, %llu over their period)\n", (unsigned long long)f.callbacks,
+                1e6 * f.callbackMean, 1e6 * f.callbackMax, (unsigned long long)f.overruns);
+    std::printf("underruns %llu (%s), late callbacks %llu (started more than 1.5 periods after the previous one)\n",
+                (unsigned long long)f.underruns(),
+                f.paced ? "buffers the paced device needed before the callback had filled them"
+                        : "no device queue to observe: the late callbacks",
+                (unsigned long long)f.lateCallbacks);
+    std::printf("frames with sound: %llu behind real time (each starts when handed over), %llu ahead (held to maxLead)\n",
+                (unsigned long long)f.framesBehind, (unsigned long long)f.framesAhead);
+    std::printf("events %llu (voices started %llu, dropped %llu, pending queue full %llu), late %llu (%.3f %%) in %llu callbacks, reanchors %llu, corrections %llu\n",
+                (unsigned long long)f.eventsPushed, (unsigned long long)f.voicesStarted,
+                (unsigned long long)f.eventsDropped, (unsigned long long)f.pendingFull, (unsigned long long)f.late,
+                100 * r.lateFraction(),
+                (unsigned long long)f.lateShifts, (unsigned long long)f.reanchors, (unsigned long long)f.clockCorrections);
+    std::printf("event -> output latency (due -> first sample, %.1f ms configured + buffer %.1f ms): p50 %.2f ms, p99 %.2f ms, max %.2f ms (%llu voices)\n",
+                1e3 * f.latencySeconds, 1e3 * f.bufferSeconds, 1e3 * f.latencyP50, 1e3 * f.latencyP99,
+                1e3 * f.latencyMax, (unsigned long long)f.latencyCount);
+    std::printf("push -> output (with the event's place in its frame): p50 %.2f ms, p99 %.2f ms, max %.2f ms\n",
+                1e3 * f.pushP50, 1e3 * f.pushP99, 1e3 * f.pushMax);
+    if (o.device == "paced")
+        std::printf("paced device: wake-up after its time p99 %.3f ms, p99.9 %.3f ms, max %.3f ms; %llu wake-ups over 1 ms late\n",
+                    1e3 * f.wakeP99, 1e3 * f.wakeP999, 1e3 * f.wakeMax, (unsigned long long)f.wakesOver1ms);
+    const bool pass = f.underruns() == 0 && r.lateFraction() < 1e-3 && f.latencyP99 <= 0.015 && f.latencyCount > 0;
+    std::printf("criteria (0 underruns, late events < 0.1 %%, p99 <= 15 ms): %s\n", pass ? "pass" : "FAIL");
+
+    const std::filesystem::path p(csv);
+    if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+    const bool fresh = !std::filesystem::exists(p) || std::filesystem::file_size(p) == 0;
+    std::ofstream out(csv, std::ios::app);
+    if (fresh)
+        out << "label,scene,device,seconds,hardware,workers,priority,buffer_frames,latency_ms,load_start,load_mean,"
+               "load_max,callbacks,underruns,late_callbacks,overruns,events,late,late_pct,p50_ms,p99_ms,max_ms,push_p99_ms,"
+               "callback_mean_us,callback_max_us,wake_p999_ms,wake_max_ms,sim_rtf,restarts,pass\n";
+    std::string prio = f.priority;
+    for (char& c : prio)
+        if (c == ',') c = ';';
+    for (char& c : label)
+        if (c == ',') c = ';';
+    char line[1024];
+    std::snprintf(line, sizeof line,
+                  "%s,%s,%s,%.0f,%u,%u,%s,%d,%.1f,%.2f,%.2f,%.2f,%llu,%llu,%llu,%llu,%llu,%llu,%.4f,%.2f,%.2f,%.2f,%.2f,%.1f,%.1f,%.3f,%.3f,%.4f,%llu,%d\n",
+                  label.c_str(), r.scene.c_str(), o.device.c_str(), r.wall, r.hardware, r.workers, prio.c_str(),
+                  int(std::lround(f.bufferSeconds * 48000)), 1e3 * f.latencySeconds, r.loadStart, r.loadMean, r.loadMax,
+                  (unsigned long long)f.callbacks, (unsigned long long)f.underruns(), (unsigned long long)f.lateCallbacks,
+                  (unsigned long long)f.overruns, (unsigned long long)f.eventsPushed, (unsigned long long)f.late,
+                  100 * r.lateFraction(), 1e3 * f.latencyP50, 1e3 * f.latencyP99, 1e3 * f.latencyMax, 1e3 * f.pushP99,
+                  1e6 * f.callbackMean, 1e6 * f.callbackMax, 1e3 * f.wakeP999, 1e3 * f.wakeMax, r.simulated / r.wall,
+                  (unsigned long long)r.restarts, pass ? 1 : 0);
+    out << line;
+    std::printf("appended to %s\n", csv.c_str());
+    return strict && !pass ? 1 : 0;
+}
+
+}  // namespace
+#endif
+
 int main(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i)
+        if (!std::strcmp(argv[i], "--loaded")) {
+#if MN_BENCH_AUDIO_LOADED
+            return loadedRun(argc, argv);
+#else
+            std::fprintf(stderr, "bench_audio: --loaded needs the sandbox app (MN_BUILD_APP) and its modules\n");
+            return 2;
+#endif
+        }
     std::string csv = "out/bench/audio.csv";
     double seconds = 2.0;
     bool quick = false;
@@ -203,27 +345,15 @@ int main(int argc, char** argv) {
         AudioConfig c;
         c.voices = 256;
         AudioStream stream(c, std::make_shared<WaveBank>());
-        std::unique_ptr<SdlOutput> sdl;
-        std::atomic<bool> run{true};
-        std::thread device;
+        std::unique_ptr<AudioOutput> device;  // SdlOutput or PacedOutput, the audio thread at the policy's priority
         const double runFor = quick ? 1.0 : 3.0;
         if (useSdl) {
             if (!std::getenv("SDL_AUDIODRIVER")) setenv("SDL_AUDIODRIVER", "dummy", 1);
-            sdl = std::make_unique<SdlOutput>(stream);
-            sdl->start();
+            device = std::make_unique<SdlOutput>(stream);
         } else {
-            device = std::thread([&] {
-                std::vector<float> out(2 * std::size_t(c.bufferFrames));
-                auto next = std::chrono::steady_clock::now();
-                const auto per = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                    std::chrono::duration<double>(c.bufferFrames / double(c.sampleRate)));
-                while (run.load()) {
-                    stream.render(out.data(), c.bufferFrames);
-                    next += per;
-                    std::this_thread::sleep_until(next);
-                }
-            });
+            device = std::make_unique<PacedOutput>(stream);
         }
+        device->start();
         std::mt19937 rng(9);
         const double w0 = wallSeconds();
         std::thread sim([&] {
@@ -243,16 +373,18 @@ int main(int argc, char** argv) {
         sim.join();
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
         const double wall = wallSeconds() - w0;
-        if (sdl) sdl->stop();
-        run = false;
-        if (device.joinable()) device.join();
+        device->stop();
         const StreamStats s = stream.stats();
         const LatencyHistogram& h = stream.latency();
-        std::printf("-- %s%s\n", name, sdl ? (": " + sdl->description()).c_str() : "");
+        std::printf("-- %s: %s\n", name, device->description().c_str());
+        if (const auto* paced = dynamic_cast<const PacedOutput*>(device.get()))
+            std::printf("   xruns (dropouts) %llu, wake-up after its time p99 %.3f ms, max %.3f ms\n",
+                        (unsigned long long)paced->stats().xruns, 1e3 * paced->stats().wakeP99Seconds,
+                        1e3 * paced->stats().wakeMaxSeconds);
         std::printf("   events %llu, latency p50 %.2f ms, p99 %.2f ms, max %.2f ms (configured %.1f ms + one buffer %.1f ms)\n",
                     (unsigned long long)h.count(), 1e3 * h.quantile(0.5), 1e3 * h.quantile(0.99), 1e3 * h.max(),
-                    1e3 * c.latency, 1e3 * period);
-        std::printf("   device pace %.2f x real time; callbacks %llu, mean %.1f us, max %.1f us; underruns %llu, overruns %llu, late %llu, reanchors %llu, clock corrections %llu\n",
+                    1e3 * c.latency, 1e3 * c.bufferFrames / c.sampleRate);
+        std::printf("   device pace %.2f x real time; callbacks %llu, mean %.1f us, max %.1f us; late callbacks %llu, overruns %llu, late %llu, reanchors %llu, clock corrections %llu\n",
                     double(s.frames) / c.sampleRate / wall, (unsigned long long)s.callbacks,
                     1e6 * s.callbackMeanSeconds, 1e6 * s.callbackMaxSeconds, (unsigned long long)s.underruns,
                     (unsigned long long)s.overruns, (unsigned long long)s.mixer.late, (unsigned long long)s.reanchors,
@@ -263,7 +395,7 @@ int main(int argc, char** argv) {
         rows.push_back({tag + "latency_max", c.voices, 1e3 * h.max(), "ms"});
         rows.push_back({tag + "callback_mean", c.voices, 1e6 * s.callbackMeanSeconds, "us"});
         rows.push_back({tag + "callback_max", c.voices, 1e6 * s.callbackMaxSeconds, "us"});
-        rows.push_back({tag + "underruns", c.voices, double(s.underruns), "count"});
+        rows.push_back({tag + "late_callbacks", c.voices, double(s.underruns), "count"});
         rows.push_back({tag + "pace", c.voices, double(s.frames) / c.sampleRate / wall, "x real time"});
     };
     std::printf("\n== push -> first output sample latency (sim thread at 240 steps/s, 480 events/s)\n");

@@ -4,13 +4,17 @@
 #include <string>
 #include <vector>
 
+#include "minnaert/audio/Realtime.h"
+
 namespace mn {
 class ConfigReader;
 }
 
 namespace mn::audio {
 
-enum class OutputKind { None, Sdl, OpenAl, Wav };
+// Paced: a device thread paced by the steady clock that discards the samples (live timing
+// without a sound card: the loaded benchmark, headless tests; PacedOutput.h).
+enum class OutputKind { None, Sdl, OpenAl, Wav, Paced };
 
 // How a voice reads its wave table between samples (docs/AUDIO.md, docs/BENCHMARKS.md
 // chart the error of each against its cost):
@@ -36,8 +40,11 @@ struct AudioConfig {
     OutputKind output = OutputKind::Sdl;
     int voices = 1024;              // voice pool size (active voices at once)
     int sampleRate = 48000;         // [Hz]
-    int bufferFrames = 256;         // frames per callback (5.3 ms at 48 kHz)
-    double latency = 0.010;         // [s] fixed delay from an event's time to its first sample
+    // Chosen under load (docs/AUDIO.md "Under load"): a period of 10.7 ms rides out the
+    // few-ms scheduling stalls of a busy machine, and a latency of at least one period
+    // means no event is late while the device keeps its pace.
+    int bufferFrames = 512;         // frames per callback (10.7 ms at 48 kHz; a multiple of the mixer's block)
+    double latency = 0.012;         // [s] fixed delay from an event's due moment to its first sample
     double maxLead = 0.05;          // [s] events further ahead than latency + this re-anchor the clock
     float masterGain = 1.0f;        // [-]
     float attackTime = 0.001f;      // [s] raised-cosine attack
@@ -49,6 +56,10 @@ struct AudioConfig {
     int pendingCapacity = 8192;     // events waiting for their start sample
     bool hrtf = false;              // OpenAL: request HRTF
     bool openalLoopback = false;    // OpenAL: render through the loopback device into the SDL callback
+    // Live outputs: the audio thread's priority (Realtime.h): SCHED_FIFO at realtimePriority
+    // where the system allows it, else nice -10, else unchanged (the result says why).
+    ThreadPriority threadPriority = ThreadPriority::Realtime;
+    int realtimePriority = 70;      // SCHED_FIFO priority [1, 99]
     std::string wavPath = "out/audio.wav";  // output "wav": offline render target
     std::string recordPath;         // non-empty: record the live output to this WAV file
     std::vector<PopFile> popFiles;  // recorded pop waveforms, after the modelled ones in the WaveBank

@@ -3,11 +3,13 @@
 // ring (exactly one output per stream). Construction opens the device and
 // throws AudioDeviceError with a clear reason when there is none; start()
 // begins pulling, stop() halts it (idempotent; the destructor stops too).
+#include <atomic>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "minnaert/audio/AudioConfig.h"
+#include "minnaert/audio/Realtime.h"
 
 namespace mn::audio {
 
@@ -28,6 +30,16 @@ public:
     virtual void advanceTo(double /*simTime*/) {}
     // Flushes files; called at the end of a run.
     virtual void finish() { stop(); }
+    // Live outputs: what the audio thread's priority policy (AudioConfig::threadPriority)
+    // gave, once start() has returned. Offline outputs: not applied.
+    const PriorityResult& priority() const { return priority_; }
+
+protected:
+    // start() of an output whose audio thread is someone else's (SDL, OpenAL): that thread
+    // stores its id in `tid` on its first call (currentThreadId(), once); this waits for it
+    // (at most timeout seconds) and applies the policy from the calling thread.
+    void applyPriorityWhenSeen(const std::atomic<long>& tid, const AudioConfig& config, double timeout = 0.5);
+    PriorityResult priority_;
 };
 
 // Builds config.output: "sdl" (SdlOutput), "openal" (OpenAlOutput, device or

@@ -8,6 +8,8 @@
 //   audio thread      -- render()         --> Mixer --> device buffer (+ WavRecorder ring)
 //   any thread        -- stats(), latency(): relaxed atomics
 // The simulation never waits: a full ring drops the event and counts it.
+// Events popped late (their sample already rendered) play at once and keep their
+// spacing (SimClock::beginBatch); they are counted in stats().mixer.late.
 // render() follows the real-time rules: no locks, no allocation, no I/O, a
 // bounded amount of work per event (tests prove the first two).
 // With a Trace set, render() names its thread's lane "audio" (kAudioTraceLane)
@@ -46,6 +48,7 @@ struct StreamStats {
     std::uint64_t overruns = 0;        // a callback took longer than its buffer period
     std::uint64_t reanchors = 0;       // sim-time mapping re-established (sim fell behind / jumped)
     std::uint64_t clockCorrections = 0; // anchoring jitter removed (SimClock)
+    std::uint64_t lateShifts = 0;      // callbacks whose late events moved the mapping (SimClock::beginBatch)
     std::uint64_t recorderDropped = 0; // frames the recorder could not take
     double callbackLastSeconds = 0, callbackMeanSeconds = 0, callbackMaxSeconds = 0;
     double bufferPeriodSeconds = 0;    // of the last callback
@@ -73,8 +76,14 @@ public:
     bool popListener(Listener& out);
 
     StreamStats stats() const;  // any thread
+    // Per voice: from the event's due moment (VoiceEvent::dueTimeNs, or its push) to the wall
+    // time its first sample is handed to the device (callback start + its offset in the buffer).
     const LatencyHistogram& latency() const { return latency_; }
     LatencyHistogram& latency() { return latency_; }
+    // The same from the push (differs from latency() only for events due after their push).
+    const LatencyHistogram& pushLatency() const { return pushLatency_; }
+    // The stream's clock [ns] (steadyNow unless setClock), the one push() stamps with.
+    std::int64_t now() const { return clock_(); }
     const AudioConfig& config() const { return config_; }
     const std::shared_ptr<const WaveBank>& bank() const { return bank_; }
 
@@ -95,7 +104,7 @@ private:
     SpscRing<Listener> listeners_;
     Mixer mixer_;
     SimClock simClock_;
-    LatencyHistogram latency_;
+    LatencyHistogram latency_, pushLatency_;
     WavRecorder* recorder_ = nullptr;
     Trace* trace_ = nullptr;
     Clock clock_ = &AudioStream::steadyNow;
@@ -108,7 +117,8 @@ private:
     // Producer-side counters (sim thread).
     std::atomic<std::uint64_t> pushed_{0}, dropped_{0};
     // Audio-side mirrors, written at the end of each callback.
-    std::atomic<std::uint64_t> callbacks_{0}, frames_{0}, underruns_{0}, overruns_{0}, reanchors_{0}, corrections_{0};
+    std::atomic<std::uint64_t> callbacks_{0}, frames_{0}, underruns_{0}, overruns_{0}, reanchors_{0},
+        corrections_{0}, lateShifts_{0};
     std::atomic<std::uint64_t> started_{0}, stolen_{0}, culled_{0}, ended_{0}, late_{0}, pendingFull_{0}, hardCuts_{0}, released_{0},
         limited_{0};
     std::atomic<std::uint32_t> active_{0}, peakActive_{0};

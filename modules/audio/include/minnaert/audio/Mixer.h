@@ -61,6 +61,7 @@ struct MixerStats {
 struct VoiceStart {
     std::int64_t pushTimeNs = 0;
     std::int64_t sample = 0;  // absolute output sample of its first sample
+    std::int64_t dueTimeNs = 0;  // VoiceEvent::dueTimeNs
 };
 
 class Mixer {

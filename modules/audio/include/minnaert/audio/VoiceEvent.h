@@ -38,6 +38,11 @@ struct VoiceEvent {
     std::uint8_t flags = 0;      // VoiceFlags
     std::uint8_t pad[2]{};
     std::int64_t pushTimeNs = 0;  // steady clock at push (AudioStream::push sets it); latency measurement
+    // Steady clock [ns] at which the producer means the event to happen, when that is not its
+    // push: a producer that hands over a frame of events at once spreads them over the frame
+    // (LiveClock). 0: at its push. The stream places the event `latency` after this moment and
+    // measures its latency from it.
+    std::int64_t dueTimeNs = 0;
 };
 static_assert(std::is_trivially_copyable_v<VoiceEvent>);
 
