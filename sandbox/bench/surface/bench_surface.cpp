@@ -2,9 +2,7 @@
 // threads. Particles fill spheres (a drop) and slabs (a pool) on a lattice of
 // spacing 1 cm with a small jitter. Prints a table and writes CSV.
 //   bench_surface [--csv PATH] [--quick] [--ply PATH] [--shape sphere|slab] [--particles N] [--res R] [--smoothing N]
-//     --ply PATH        also writes the mesh of the 50k-particle sphere (1 cell per spacing)
-//     --shape/--particles/--res  run only that shape / particle count / cells per spacing
-//     --smoothing N              Taubin iterations on the mesh (default 16, the scenes' default; 0: off)
+// (--help describes them; CLI11.)
 // Wall time (median of the repetitions) and process CPU time per extraction
 // are both given: on a loaded machine the CPU time is the steadier figure.
 #include <algorithm>
@@ -18,6 +16,8 @@
 #include <numbers>
 #include <random>
 #include <string>
+
+#include <CLI/CLI.hpp>
 #include <vector>
 
 #include "minnaert/engine/JobSystem.h"
@@ -78,28 +78,16 @@ int main(int argc, char** argv) {
     std::size_t onlyCount = 0;
     float onlyRes = 0;
     int smoothing = 16;  // the scenes' default (surface.smoothing)
-    for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--csv") && i + 1 < argc) {
-            csvPath = argv[++i];
-        } else if (!std::strcmp(argv[i], "--ply") && i + 1 < argc) {
-            plyPath = argv[++i];
-        } else if (!std::strcmp(argv[i], "--shape") && i + 1 < argc) {
-            onlyShape = argv[++i];
-        } else if (!std::strcmp(argv[i], "--particles") && i + 1 < argc) {
-            onlyCount = std::stoul(argv[++i]);
-        } else if (!std::strcmp(argv[i], "--res") && i + 1 < argc) {
-            onlyRes = std::stof(argv[++i]);
-        } else if (!std::strcmp(argv[i], "--smoothing") && i + 1 < argc) {
-            smoothing = std::stoi(argv[++i]);
-        } else if (!std::strcmp(argv[i], "--quick")) {
-            quick = true;
-        } else {
-            std::fprintf(stderr,
-                         "usage: bench_surface [--csv PATH] [--quick] [--ply PATH] [--shape sphere|slab] "
-                         "[--particles N] [--res CELLS_PER_SPACING] [--smoothing ITERATIONS]\n");
-            return 2;
-        }
-    }
+    CLI::App app{"bench_surface: surface extraction time against particle count, resolution and threads"};
+    app.add_option("--csv", csvPath, "CSV output");
+    app.add_flag("--quick", quick, "10k and 50k particles, 1 cell per spacing, 3 repetitions");
+    app.add_option("--ply", plyPath, "also write the mesh of the 50k-particle sphere (1 cell per spacing)");
+    app.add_option("--shape", onlyShape, "run only this shape")->check(CLI::IsMember({"sphere", "slab"}));
+    app.add_option("--particles", onlyCount, "run only this particle count")->check(CLI::Range(std::size_t(100), std::size_t(50000000)));
+    app.add_option("--res", onlyRes, "run only this many cells per spacing")->check(CLI::Range(0.1f, 16.0f));
+    app.add_option("--smoothing", smoothing, "Taubin iterations on the mesh (the scenes' default; 0: off)")
+        ->check(CLI::Range(0, 100));
+    CLI11_PARSE(app, argc, argv);
 
     std::vector<std::size_t> counts = quick ? std::vector<std::size_t>{10000, 50000}
                                                   : std::vector<std::size_t>{10000, 50000, 200000};
@@ -169,7 +157,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "bench_surface: cannot write %s\n", csvPath.c_str());
         return 1;
     }
-    out << "shape,particles,cells_per_spacing,cell_size_m,threads,median_ms,min_ms,cpu_ms,bin_ms,field_mesh_ms,merge_ms,"
+    out << "shape,particles,cells_per_spacing,cell_size_m,threads,median_ms,min_ms,cpu_ms,bin_ms,field_mesh_ms,merge_ms,smooth_ms,"
            "occupied_blocks,sampled_blocks,surface_blocks,surface_cells,sampled_points,vertices,triangles\n";
     for (const Row& r : rows)
         out << r.shape << ',' << r.particles << ',' << r.cellsPerSpacing << ',' << kSpacing / r.cellsPerSpacing << ','

@@ -1,0 +1,55 @@
+#!/usr/bin/env python3
+"""Rewrites the surface benchmark's table in docs/SURFACE.md from its CSV.
+
+  ./build/sandbox/bench/surface/bench_surface --csv docs/bench/surface.csv
+  python3 sandbox/bench/surface/table.py [--csv docs/bench/surface.csv] [--doc docs/SURFACE.md]
+
+Block: <!-- BEGIN surface_bench --> ... <!-- END surface_bench -->, one row per shape,
+particle count and resolution, the 1- and 2-thread wall times side by side.
+"""
+import argparse
+import csv
+import sys
+
+
+def table(rows):
+    out = ["| shape | particles | cells per spacing | 1 thread ms | 2 threads ms | of it: field + MC | smoothing | "
+           "vertices | triangles |",
+           "|---|---|---|---|---|---|---|---|---|"]
+    keys = []
+    for r in rows:
+        k = (r["shape"], r["particles"], r["cells_per_spacing"])
+        if k not in keys:
+            keys.append(k)
+    for k in keys:
+        by = {r["threads"]: r for r in rows if (r["shape"], r["particles"], r["cells_per_spacing"]) == k}
+        one, two = by.get("1"), by.get("2")
+        ref = two or one
+        ms = lambda r: f"{float(r['median_ms']):.1f}" if r else "-"
+        out.append(f"| {k[0]} | {k[1]} | {float(k[2]):g} | {ms(one)} | {ms(two)} | "
+                   f"{float(ref['field_mesh_ms']):.1f} | {float(ref.get('smooth_ms', 0) or 0):.1f} | "
+                   f"{ref['vertices']} | {ref['triangles']} |")
+    return "\n".join(out)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--csv", default="docs/bench/surface.csv")
+    p.add_argument("--doc", default="docs/SURFACE.md")
+    a = p.parse_args()
+    with open(a.csv) as f:
+        rows = list(csv.DictReader(f))
+    with open(a.doc) as f:
+        doc = f.read()
+    begin, end = "<!-- BEGIN surface_bench -->\n", "<!-- END surface_bench -->"
+    b, e = doc.find(begin), doc.find(end)
+    if b < 0 or e < 0:
+        sys.exit("table.py: no block surface_bench in the document")
+    doc = doc[:b + len(begin)] + table(rows) + "\n" + doc[e:]
+    with open(a.doc, "w") as f:
+        f.write(doc)
+    print(f"rewrote the surface benchmark table of {a.doc}")
+
+
+if __name__ == "__main__":
+    main()
