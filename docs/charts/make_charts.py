@@ -276,7 +276,8 @@ def page_tables(d):
     t = {}
     if d.get("machine"):
         m = {r["key"]: r["value"] for r in d["machine"]}
-        t["machine"] = (f"Last run: {m.get('date', '?')}, {m.get('configuration', '?')} configuration "
+        # (the run's date stays in docs/bench/machine.csv, not on the page)
+        t["machine"] = (f"Last run: {m.get('configuration', '?')} configuration "
                         f"({m.get('parts', '?')}), on {m.get('cpu', '?')} with "
                         f"{fmt(m.get('hardware threads', '?'))} hardware threads; bench_sweep took "
                         f"{fmt(m.get('run time [s]', '?'))} s.")

@@ -47,6 +47,9 @@ CsvTable runOscillatorAccuracy(const SweepOptions& o) {
         cfg.sampleRate = sr;
         cfg.interpolation = mode;
         cfg.limiter.enabled = false;
+        // The oscillator alone: the output's 5 Hz DC blocker (a one-pole high-pass) would
+        // shift a 2 kHz tone's phase by 5/2000 rad, an error floor of -52 dB.
+        cfg.limiter.dcBlock = 0.0f;
         cfg.attackTime = 0.001f;
         cfg.cullLevel = 1e-9f;
         Listener listener;  // at the origin looking down -z
