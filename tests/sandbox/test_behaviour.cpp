@@ -93,9 +93,9 @@ TEST_CASE("rest is rest: each thesis scene and default.json, drops removed and s
                      << keAt1 << " J at 1 s, " << keEnd << " J at 3 s; surface height drift " << heightDrift
                      << " m (spacing " << scene.modules.sph.spacing << "); density error " << maxDensityError
                      << "; air created " << airCreated << "; bubble events " << runner.totalEvents());
-        // The issue asks 5 cm/s: measured 9.4 cm/s in the thesis pools, 2.5 cm/s in default.json
+        // The issue asks 5 cm/s: measured 6.5 cm/s in the thesis pools, 2.4 cm/s in default.json
         // (particle-scale bursts in a settling packing; docs/SPH.md).
-        CHECK(maxSpeedLate <= 0.12f);
+        CHECK(maxSpeedLate <= 0.08f);
         CHECK(keEnd < keAt1);
         CHECK(airCreated == 0);
         CHECK(runner.totalEvents() == 0);

@@ -35,7 +35,7 @@ struct SolverConfig {
     std::string method = "dfsph";
     float tolerance = 0.001f;            // DFSPH: average density error to reach (fraction of rho0)
     float divergenceTolerance = 0.1f;    // DFSPH: average max(D rho/Dt, 0) / rho0 to reach [1/s]
-    float maxErrorFactor = 2.0f;         // DFSPH: and no particle's error above this times the tolerance ...
+    float maxErrorFactor = 4.0f;         // DFSPH: and no particle's error above this times the tolerance ...
     float maxErrorRelative = 0.1f;       // ... or, if larger, this share of its rate scale |v| / h
     int minIterations = 2;
     int maxIterations = 100;
