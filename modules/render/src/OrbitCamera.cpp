@@ -57,18 +57,19 @@ void OrbitCamera::frame(Vec3f boxMin, Vec3f boxMax, float aspect) {
     const float tanY = std::tan(0.5f * config_.fovY) * margin;
     const float tanX = std::tan(0.5f * config_.fovY) * std::max(aspect, 1e-3f) * margin;
     const Vec3f f = forward(), r = right(), u = up();
+    Vec3f corners[8];
+    for (int i = 0; i < 8; ++i)
+        corners[i] = {(i & 1) ? boxMax.x : boxMin.x, (i & 2) ? boxMax.y : boxMin.y, (i & 4) ? boxMax.z : boxMin.z};
     float d = 0;
     for (int pass = 0; pass < 4; ++pass) {
         d = 0;
-        for (int i = 0; i < 8; ++i) {
-            const Vec3f c{(i & 1) ? boxMax.x : boxMin.x, (i & 2) ? boxMax.y : boxMin.y, (i & 4) ? boxMax.z : boxMin.z};
+        for (const Vec3f& c : corners) {
             const Vec3f p = c - config_.target;
             d = std::max({d, std::abs(dot(p, r)) / tanX - dot(p, f), std::abs(dot(p, u)) / tanY - dot(p, f)});
         }
         if (pass == 3) break;
         float x0 = 1e30f, x1 = -1e30f, y0 = 1e30f, y1 = -1e30f;
-        for (int i = 0; i < 8; ++i) {
-            const Vec3f c{(i & 1) ? boxMax.x : boxMin.x, (i & 2) ? boxMax.y : boxMin.y, (i & 4) ? boxMax.z : boxMin.z};
+        for (const Vec3f& c : corners) {
             const Vec3f p = c - config_.target;
             const float depth = std::max(d + dot(p, f), 1e-6f);
             x0 = std::min(x0, dot(p, r) / depth);

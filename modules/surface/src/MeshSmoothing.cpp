@@ -67,7 +67,8 @@ void MeshSmoother::smooth(JobSystem& jobs, Mesh& mesh, std::span<const float> we
     // Normals: area-weighted triangle normals (the cross product's length is twice the area),
     // summed per vertex in triangle order.
     std::vector<Vec3f>& N = mesh.normals;
-    std::vector<Vec3f> old = N;
+    std::vector<Vec3f>& old = incoming_;
+    old.assign(N.begin(), N.end());
     N.assign(n, Vec3f{});
     for (std::size_t t = 0; t + 2 < idx.size(); t += 3) {
         const Vec3f a = mesh.positions[idx[t]], b = mesh.positions[idx[t + 1]], c = mesh.positions[idx[t + 2]];

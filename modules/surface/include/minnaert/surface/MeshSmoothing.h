@@ -41,6 +41,7 @@ private:
     // Edge neighbours of every vertex (CSR), rebuilt per call.
     std::vector<std::uint32_t> begin_, adjacency_, fill_;
     std::vector<Vec3f> scratch_;
+    std::vector<Vec3f> incoming_;  // the normals the mesh came with
 };
 
 }  // namespace mn::surface
