@@ -40,28 +40,29 @@ void MeshSmoother::smooth(JobSystem& jobs, Mesh& mesh, std::span<const float> we
         }
     });
 
-    // lambda then mu, each a Jacobi update from a copy: x_i += w_i f (mean_j x_j - x_i).
-    auto pass = [&](float f) {
-        scratch_.assign(mesh.positions.begin(), mesh.positions.end());
+    // lambda then mu, each a Jacobi update from the last positions into the other buffer:
+    // x_i += w_i f (mean_j x_j - x_i).
+    auto pass = [&](const std::vector<Vec3f>& from, std::vector<Vec3f>& to, float f) {
         jobs.parallelFor("surface.smooth", n, 1024, [&](IndexRange r, unsigned) {
             for (std::size_t v = r.begin; v < r.end; ++v) {
-                const Vec3f x = scratch_[v];
+                const Vec3f x = from[v];
                 const std::uint32_t b = begin_[v], e = fill_[v];
                 const float w = weights.empty() ? 1.0f : weights[v];
                 if (e == b || w <= 0) {
-                    mesh.positions[v] = x;
+                    to[v] = x;
                     continue;
                 }
                 Vec3f sum{};
-                for (std::uint32_t k = b; k < e; ++k) sum += scratch_[adjacency_[k]];
+                for (std::uint32_t k = b; k < e; ++k) sum += from[adjacency_[k]];
                 const Vec3f mean = sum * (1.0f / float(e - b));
-                mesh.positions[v] = x + (mean - x) * (w * f);
+                to[v] = x + (mean - x) * (w * f);
             }
         });
     };
+    scratch_.resize(n);
     for (int it = 0; it < s.iterations; ++it) {
-        pass(s.lambda);
-        pass(s.mu);
+        pass(mesh.positions, scratch_, s.lambda);
+        pass(scratch_, mesh.positions, s.mu);
     }
 
     // Normals: area-weighted triangle normals (the cross product's length is twice the area),
@@ -89,19 +90,23 @@ void MeshSmoother::smooth(JobSystem& jobs, Mesh& mesh, std::span<const float> we
     }
     // Then the normals themselves, as splashsurf does: each the normalised mean of itself and
     // its neighbours, weighted like the positions, normalIterations times.
+    scratch_.resize(n);
     for (int it = 0; it < s.normalIterations; ++it) {
-        scratch_.assign(N.begin(), N.end());
+        const std::vector<Vec3f>& from = N;
+        std::vector<Vec3f>& to = scratch_;
         jobs.parallelFor("surface.smooth.normals", n, 1024, [&](IndexRange r, unsigned) {
             for (std::size_t v = r.begin; v < r.end; ++v) {
                 const float w = weights.empty() ? 1.0f : weights[v];
+                to[v] = from[v];
                 if (w <= 0) continue;
                 Vec3f sum{};
-                for (std::uint32_t k = begin_[v]; k < fill_[v]; ++k) sum += scratch_[adjacency_[k]];
-                const Vec3f m = scratch_[v] * float(fill_[v] - begin_[v]) * (1.0f - w) + (scratch_[v] + sum) * w;
+                for (std::uint32_t k = begin_[v]; k < fill_[v]; ++k) sum += from[adjacency_[k]];
+                const Vec3f m = from[v] * float(fill_[v] - begin_[v]) * (1.0f - w) + (from[v] + sum) * w;
                 const float l = length(m);
-                if (l > 0) N[v] = m * (1.0f / l);
+                if (l > 0) to[v] = m * (1.0f / l);
             }
         });
+        N.swap(scratch_);
     }
 }
 

@@ -40,6 +40,16 @@ inline int ceilToInt(float x) {
     return i + (static_cast<float>(i) < x);
 }
 
+// Sub-cell of x in block b (edge blockWidth / K; invSub = K / blockWidth), as
+// (z K + y) K + x, clamped into the block.
+inline std::uint32_t subCellOf(Vec3f x, detail::BlockCoord b, float blockWidth, float invSub, int K) {
+    const float o[3] = {static_cast<float>(b.x) * blockWidth, static_cast<float>(b.y) * blockWidth,
+                        static_cast<float>(b.z) * blockWidth};
+    int q[3];
+    for (int k = 0; k < 3; ++k) q[k] = std::clamp(floorToInt((x[k] - o[k]) * invSub), 0, K - 1);
+    return static_cast<std::uint32_t>((q[2] * K + q[1]) * K + q[0]);
+}
+
 double msSince(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -60,25 +70,6 @@ constexpr float kBulkLow = 0.5f, kBulkHigh = 0.9f;
 float poly6Factor(float R) { return 315.0f / (64.0f * std::numbers::pi_v<float> * R * R * R); }
 
 }  // namespace
-
-void SurfaceExtractor::buildSubCells(float blockWidth) {
-    const int K = std::max(1, static_cast<int>(std::floor(blockWidth / (2.0f * settings_.particleSpacing))));
-    subCells_ = K;
-    const std::size_t cellsPerBlock = static_cast<std::size_t>(K) * K * K, blocks = blockKeys_.size();
-    const float inv = static_cast<float>(K) / blockWidth;
-    subBegin_.assign(blocks * cellsPerBlock + 1, 0);
-    for (std::size_t b = 0; b < blocks; ++b) {
-        const detail::BlockCoord bc = blockOf(blockKeys_[b]);
-        const float o[3] = {static_cast<float>(bc.x) * blockWidth, static_cast<float>(bc.y) * blockWidth,
-                            static_cast<float>(bc.z) * blockWidth};
-        for (std::uint32_t s = blockBegin_[b]; s < blockBegin_[b + 1]; ++s) {
-            int q[3];
-            for (int k = 0; k < 3; ++k) q[k] = std::clamp(floorToInt((sortedPositions_[s][k] - o[k]) * inv), 0, K - 1);
-            ++subBegin_[b * cellsPerBlock + (static_cast<std::size_t>(q[2]) * K + q[1]) * K + q[0] + 1];
-        }
-    }
-    for (std::size_t i = 0; i + 1 < subBegin_.size(); ++i) subBegin_[i + 1] += subBegin_[i];
-}
 
 float SurfaceExtractor::fullnessAt(Vec3f x, float blockWidth) const {
     // Trilinear in the sub-cells' fullness (particle count times V / S^3, 1 for bulk liquid
@@ -164,37 +155,96 @@ void SurfaceExtractor::extract(JobSystem& jobs, const Particles& particles, Mesh
     // sampled blocks reach one block beyond the particles' blocks
     const float limit = (static_cast<float>(detail::kLatticeLimit) - 4.0f * static_cast<float>(B)) * c;
 
-    // 1. bin liquid particles into blocks (sorted keys; ties by index: deterministic)
-    keyed_.clear();
-    for (std::size_t j = 0; j < n; ++j) {
-        float w = particles.weights.empty() ? 1.0f : particles.weights[j];
-        if (!particles.liquid.empty() && particles.liquid[j] == 0) w = 0;
-        if (!(w > 0)) continue;
-        const Vec3f p = particles.positions[j];
-        if (!(std::abs(p.x) < limit && std::abs(p.y) < limit && std::abs(p.z) < limit))
+    // 1. bin liquid particles into blocks, ascending by block key and by index inside a
+    // block (a stable counting sort over fixed chunks: the same order for any thread count).
+    constexpr std::uint64_t kNone = ~std::uint64_t(0);
+    keys_.resize(n);
+    const std::size_t chunk = 4096, chunks = (n + chunk - 1) / chunk;
+    std::vector<std::size_t> firstBad(chunks, n);
+    jobs.parallelFor("surface.bin.keys", chunks, 1, [&](IndexRange r, unsigned) {
+        for (std::size_t q = r.begin; q < r.end; ++q)
+            for (std::size_t j = q * chunk; j < std::min(n, (q + 1) * chunk); ++j) {
+                float w = particles.weights.empty() ? 1.0f : particles.weights[j];
+                if (!particles.liquid.empty() && particles.liquid[j] == 0) w = 0;
+                keys_[j] = kNone;
+                if (!(w > 0)) continue;
+                const Vec3f p = particles.positions[j];
+                if (!(std::abs(p.x) < limit && std::abs(p.y) < limit && std::abs(p.z) < limit)) {
+                    firstBad[q] = std::min(firstBad[q], j);
+                    continue;
+                }
+                keys_[j] = blockKey(floorDiv(p.x, blockWidth), floorDiv(p.y, blockWidth), floorDiv(p.z, blockWidth));
+            }
+    });
+    for (const std::size_t j : firstBad)
+        if (j < n)
             throw std::invalid_argument("surface: particle " + std::to_string(j) +
                                         " is not finite or too far from the origin for cellSize " +
                                         std::to_string(c) + " m");
-        keyed_.emplace_back(blockKey(floorDiv(p.x, blockWidth), floorDiv(p.y, blockWidth),
-                                     floorDiv(p.z, blockWidth)),
-                            static_cast<std::uint32_t>(j));
-    }
-    std::sort(keyed_.begin(), keyed_.end());
-    const std::size_t liquidCount = keyed_.size();
-    sortedPositions_.resize(liquidCount);
-    sortedWeights_.resize(liquidCount);
+    // Occupied blocks: the keys where the key changes along the particles (neighbours in
+    // memory are mostly neighbours in space), sorted and made unique.
     blockKeys_.clear();
-    blockBegin_.clear();
-    for (std::size_t s = 0; s < liquidCount; ++s) {
-        const std::uint32_t j = keyed_[s].second;
-        sortedPositions_[s] = particles.positions[j];
-        sortedWeights_[s] = (particles.weights.empty() ? 1.0f : particles.weights[j]) * factor;
-        if (blockKeys_.empty() || blockKeys_.back() != keyed_[s].first) {
-            blockKeys_.push_back(keyed_[s].first);
-            blockBegin_.push_back(static_cast<std::uint32_t>(s));
+    for (std::size_t j = 0; j < n; ++j)
+        if (keys_[j] != kNone && (blockKeys_.empty() || blockKeys_.back() != keys_[j])) blockKeys_.push_back(keys_[j]);
+    std::sort(blockKeys_.begin(), blockKeys_.end());
+    blockKeys_.erase(std::unique(blockKeys_.begin(), blockKeys_.end()), blockKeys_.end());
+    const std::size_t nb = blockKeys_.size();
+    // Buckets: each block's K^3 sub-cells (edge blockWidth / K, about two spacings), so
+    // that a block's particles come sub-cell by sub-cell (the splat reads only the
+    // sub-cells near a block; the smoothing weights count them). Per chunk, each particle's
+    // bucket and the chunk's count per bucket; then offsets in (bucket, chunk) order and
+    // the scatter. (Fewer, longer chunks when there are many buckets, so that the table of
+    // counts stays within about 4M entries.)
+    const int K = std::max(1, static_cast<int>(std::floor(blockWidth / (2.0f * settings_.particleSpacing))));
+    subCells_ = K;
+    const std::size_t cellsPerBlock = static_cast<std::size_t>(K) * K * K, buckets = nb * cellsPerBlock;
+    const float invSub = static_cast<float>(K) / blockWidth;
+    const std::size_t sortChunks = std::max<std::size_t>(1, std::min(chunks, (std::size_t(1) << 22) / std::max<std::size_t>(buckets, 1)));
+    const std::size_t sortChunk = n > 0 ? (n + sortChunks - 1) / sortChunks : 1;
+    bucketOf_.resize(n);
+    chunkCounts_.assign(sortChunks * buckets, 0);
+    jobs.parallelFor("surface.bin.count", sortChunks, 1, [&](IndexRange r, unsigned) {
+        for (std::size_t q = r.begin; q < r.end; ++q) {
+            std::uint32_t* count = chunkCounts_.data() + q * buckets;
+            for (std::size_t j = q * sortChunk; j < std::min(n, (q + 1) * sortChunk); ++j) {
+                if (keys_[j] == kNone) continue;
+                const auto at = std::lower_bound(blockKeys_.begin(), blockKeys_.end(), keys_[j]);
+                const std::size_t blk = static_cast<std::size_t>(at - blockKeys_.begin());
+                const std::uint32_t sub = subCellOf(particles.positions[j], blockOf(keys_[j]), blockWidth, invSub, K);
+                const std::uint32_t bucket = static_cast<std::uint32_t>(blk * cellsPerBlock + sub);
+                bucketOf_[j] = bucket;
+                ++count[bucket];
+            }
+        }
+    });
+    subBegin_.assign(buckets + 1, 0);
+    std::uint32_t total = 0;
+    for (std::size_t bucket = 0; bucket < buckets; ++bucket) {
+        subBegin_[bucket] = total;
+        for (std::size_t q = 0; q < sortChunks; ++q) {
+            std::uint32_t& cnt = chunkCounts_[q * buckets + bucket];
+            const std::uint32_t here = cnt;
+            cnt = total;  // now the chunk's first slot in the bucket
+            total += here;
         }
     }
-    blockBegin_.push_back(static_cast<std::uint32_t>(liquidCount));
+    subBegin_[buckets] = total;
+    blockBegin_.resize(nb + 1);
+    for (std::size_t blk = 0; blk <= nb; ++blk) blockBegin_[blk] = subBegin_[blk * cellsPerBlock];
+    const std::size_t liquidCount = total;
+    sortedPositions_.resize(liquidCount);
+    sortedWeights_.resize(liquidCount);
+    jobs.parallelFor("surface.bin.scatter", sortChunks, 1, [&](IndexRange r, unsigned) {
+        for (std::size_t q = r.begin; q < r.end; ++q) {
+            std::uint32_t* slot = chunkCounts_.data() + q * buckets;
+            for (std::size_t j = q * sortChunk; j < std::min(n, (q + 1) * sortChunk); ++j) {
+                if (keys_[j] == kNone) continue;
+                const std::uint32_t s2 = slot[bucketOf_[j]]++;
+                sortedPositions_[s2] = particles.positions[j];
+                sortedWeights_[s2] = (particles.weights.empty() ? 1.0f : particles.weights[j]) * factor;
+            }
+        }
+    });
 
     // 2. sampled blocks: closed block boxes within R of an occupied block's particle bounds
     candidateKeys_.clear();
@@ -258,51 +308,69 @@ void SurfaceExtractor::extract(JobSystem& jobs, const Particles& particles, Mesh
                     if (nhi.x < boxLo.x || nhi.y < boxLo.y || nhi.z < boxLo.z || nlo.x > boxHi.x ||
                         nlo.y > boxHi.y || nlo.z > boxHi.z)
                         continue;  // no particle of that block reaches this one
-                    for (std::uint32_t s = blockBegin_[ob]; s < blockBegin_[ob + 1]; ++s) {
-                        const Vec3f p = sortedPositions_[s];
-                        if (p.x < boxLo.x || p.y < boxLo.y || p.z < boxLo.z || p.x > boxHi.x || p.y > boxHi.y ||
-                            p.z > boxHi.z)
-                            continue;
-                        const float w = sortedWeights_[s];
-                        const float wg = -6.0f * w * invR2;
-                        // lattice range of the support, from global coordinates only (so every
-                        // block picks the same points), clamped to this block
-                        int lo[3], hi[3];
-                        for (int k = 0; k < 3; ++k) {
-                            lo[k] = std::max(0, ceilToInt((p[k] - R) * invC) - g0[k]);
-                            hi[k] = std::min(B, floorToInt((p[k] + R) * invC) - g0[k]);
-                        }
-                        for (int k = lo[2]; k <= hi[2]; ++k) {
-                            const float ddz = coord[2][k] - p.z;
-                            for (int j = lo[1]; j <= hi[1]; ++j) {
-                                const float ddy = coord[1][j] - p.y;
-                                const float ryz = ddy * ddy + ddz * ddz;
-                                if (ryz >= R2) continue;
-                                // the row's chord through the support sphere
-                                const float halfChord = std::sqrt(R2 - ryz);
-                                const int iLo = std::max(lo[0], ceilToInt((p.x - halfChord) * invC) - g0[0]);
-                                const int iHi = std::min(hi[0], floorToInt((p.x + halfChord) * invC) - g0[0]);
-                                const std::size_t row = static_cast<std::size_t>(P) * (j + static_cast<std::size_t>(P) * k);
-                                float* __restrict value = out.value + row;
-                                float* __restrict gx = out.gradX + row;
-                                float* __restrict gy = out.gradY + row;
-                                float* __restrict gz = out.gradZ + row;
-                                for (int i = iLo; i <= iHi; ++i) {
-                                    const float ddx = coord[0][i] - p.x;
-                                    // phi += w V W_poly6 (thesis 3.3 over rho0; Mueller et al. 2003),
-                                    // q = 1 - r^2/R^2 clamped at the support's edge (adds zero outside)
-                                    const float q = std::max(0.0f, 1.0f - (ddx * ddx + ryz) * invR2);
-                                    const float q2 = q * q;
-                                    value[i] += w * q2 * q;
-                                    // grad phi (thesis 3.22): -6 w q^2 / R^2 (x - x_j)
-                                    const float t = wg * q2;
-                                    gx[i] += t * ddx;
-                                    gy[i] += t * ddy;
-                                    gz[i] += t * ddz;
+                    // The neighbour's sub-cells that meet the box (the same clamped floors
+                    // that binned the particles, so none inside the box is missed), in
+                    // ascending order: a shared point still sums its contributors in the
+                    // same order from both blocks.
+                    const detail::BlockCoord nbc = blockOf(key);
+                    const float no[3] = {static_cast<float>(nbc.x) * blockWidth, static_cast<float>(nbc.y) * blockWidth,
+                                         static_cast<float>(nbc.z) * blockWidth};
+                    int sLo[3], sHi[3];
+                    for (int k = 0; k < 3; ++k) {
+                        sLo[k] = std::clamp(floorToInt((boxLo[k] - no[k]) * invSub), 0, K - 1);
+                        sHi[k] = std::clamp(floorToInt((boxHi[k] - no[k]) * invSub), 0, K - 1);
+                    }
+                    const std::uint32_t* sub0 = subBegin_.data() + ob * cellsPerBlock;
+                    for (int qz = sLo[2]; qz <= sHi[2]; ++qz)
+                        for (int qy = sLo[1]; qy <= sHi[1]; ++qy) {
+                            const std::size_t rowCell = (static_cast<std::size_t>(qz) * K + qy) * K;
+                            // Sub-cells sLo.x .. sHi.x of this row are consecutive in memory.
+                            for (std::uint32_t s = sub0[rowCell + sLo[0]]; s < sub0[rowCell + sHi[0] + 1]; ++s) {
+                                const Vec3f p = sortedPositions_[s];
+                                if (p.x < boxLo.x || p.y < boxLo.y || p.z < boxLo.z || p.x > boxHi.x || p.y > boxHi.y ||
+                                    p.z > boxHi.z)
+                                    continue;
+                                const float w = sortedWeights_[s];
+                                const float wg = -6.0f * w * invR2;
+                                // lattice range of the support, from global coordinates only (so every
+                                // block picks the same points), clamped to this block
+                                int lo[3], hi[3];
+                                for (int k = 0; k < 3; ++k) {
+                                    lo[k] = std::max(0, ceilToInt((p[k] - R) * invC) - g0[k]);
+                                    hi[k] = std::min(B, floorToInt((p[k] + R) * invC) - g0[k]);
+                                }
+                                for (int k = lo[2]; k <= hi[2]; ++k) {
+                                    const float ddz = coord[2][k] - p.z;
+                                    for (int j = lo[1]; j <= hi[1]; ++j) {
+                                        const float ddy = coord[1][j] - p.y;
+                                        const float ryz = ddy * ddy + ddz * ddz;
+                                        if (ryz >= R2) continue;
+                                        // the row's chord through the support sphere
+                                        const float halfChord = std::sqrt(R2 - ryz);
+                                        const int iLo = std::max(lo[0], ceilToInt((p.x - halfChord) * invC) - g0[0]);
+                                        const int iHi = std::min(hi[0], floorToInt((p.x + halfChord) * invC) - g0[0]);
+                                        const std::size_t row = static_cast<std::size_t>(P) * (j + static_cast<std::size_t>(P) * k);
+                                        float* __restrict value = out.value + row;
+                                        float* __restrict gx = out.gradX + row;
+                                        float* __restrict gy = out.gradY + row;
+                                        float* __restrict gz = out.gradZ + row;
+                                        for (int i = iLo; i <= iHi; ++i) {
+                                            const float ddx = coord[0][i] - p.x;
+                                            // phi += w V W_poly6 (thesis 3.3 over rho0; Mueller et al. 2003),
+                                            // q = 1 - r^2/R^2 clamped at the support's edge (adds zero outside)
+                                            const float q = std::max(0.0f, 1.0f - (ddx * ddx + ryz) * invR2);
+                                            const float q2 = q * q;
+                                            value[i] += w * q2 * q;
+                                            // grad phi (thesis 3.22): -6 w q^2 / R^2 (x - x_j)
+                                            const float t = wg * q2;
+                                            gx[i] += t * ddx;
+                                            gy[i] += t * ddy;
+                                            gz[i] += t * ddz;
+                                        }
+                                    }
                                 }
                             }
                         }
-                    }
                 }
     };
     detail::MesherStats ms;
@@ -318,7 +386,6 @@ void SurfaceExtractor::extract(JobSystem& jobs, const Particles& particles, Mesh
     if (settings_.smoothing > 0 && !mesh.empty()) {
         const std::size_t nv = mesh.positions.size();
         vertexWeights_.resize(nv);
-        buildSubCells(blockWidth);
         const float depth = 2.0f * R;
         jobs.parallelFor("surface.smooth.weights", nv, 512, [&](IndexRange r, unsigned) {
             for (std::size_t v = r.begin; v < r.end; ++v) {

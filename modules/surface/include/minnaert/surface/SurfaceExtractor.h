@@ -99,7 +99,9 @@ private:
     ExtractionStats stats_;
     std::unique_ptr<detail::BlockMesher> mesher_;
     // scratch kept between calls (no allocation once sizes settle)
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed_;
+    std::vector<std::uint64_t> keys_;         // per particle: its block's key (~0: not liquid)
+    std::vector<std::uint32_t> bucketOf_;     // per particle: its block's index in blockKeys_ K^3 + sub-cell
+    std::vector<std::uint32_t> chunkCounts_;  // binning: per chunk and bucket, count then slot
     std::vector<Vec3f> sortedPositions_;
     std::vector<float> sortedWeights_;
     std::vector<std::uint64_t> blockKeys_;     // occupied, ascending
@@ -109,12 +111,11 @@ private:
     std::vector<detail::BlockCoord> sampledBlocks_;
     MeshSmoother smoother_;
     std::vector<float> vertexWeights_;
-    // Particle counts of each occupied block's K^3 sub-cells (edge blockWidth / K, about two
-    // spacings), as prefix sums: sub-cell c of block b holds subBegin_[b K^3 + c + 1] -
-    // subBegin_[b K^3 + c] particles (smoothing weights only).
+    // Each occupied block's K^3 sub-cells (edge blockWidth / K, about two spacings): the
+    // block's particles are sorted by sub-cell, and sub-cell c of block b holds particles
+    // [subBegin_[b K^3 + c], subBegin_[b K^3 + c + 1]).
     int subCells_ = 1;
     std::vector<std::uint32_t> subBegin_;
-    void buildSubCells(float blockWidth);
     // Liquid fullness at x (1 in bulk liquid), trilinear in the sub-cells' counts.
     float fullnessAt(Vec3f x, float blockWidth) const;
 };
