@@ -20,6 +20,7 @@ add_library(mn_sandbox_core STATIC
   src/BubblePipeline.cpp
   src/Display.cpp
   src/FrameBuilder.cpp
+  src/FrameCost.cpp
   src/FrameRenderer.cpp
   src/HeadlessApp.cpp
   src/Interrupt.cpp

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -118,6 +119,23 @@ TEST_CASE("every shipped scene runs headless briefly and writes valid files") {
 #endif
 #if MN_HAVE_RENDER
         CHECK(c.pngs >= 2);
+        // Every PNG frame's cost, stage by stage; the surface's stages are parts of it.
+        REQUIRE(c.metrics.contains("frameCost"));
+        const nlohmann::json& fc = c.metrics["frameCost"];
+        CHECK(fc["frames"].get<int>() == c.pngs);
+        std::map<std::string, double> mean;
+        for (const auto& st : fc["stages"]) {
+            CHECK(st["maxMs"].get<double>() >= st["meanMs"].get<double>());
+            mean[st["name"].get<std::string>()] = st["meanMs"].get<double>();
+        }
+        CHECK(mean["render"] > 0);
+        CHECK(mean["png"] > 0);
+        if (mean.count("surface")) {
+            CHECK(mean["surface"] > 0);
+            CHECK(mean["surface.bin"] + mean["surface.field+mesh"] + mean["surface.merge"] + mean["surface.smooth"] <=
+                  mean["surface"] + 1e-6);
+        }
+        CHECK(r.out.find("per frame (mean ms)") != std::string::npos);
 #endif
         // A voice starts at sample round(t sr): events before the last sample must be heard.
         const double end = c.metrics["simulatedTime"].get<double>();

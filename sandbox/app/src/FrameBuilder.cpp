@@ -134,6 +134,8 @@ const render::FrameInput& FrameBuilder::build(SceneRunner& runner, render::ViewM
         };
         m.extractor->extract(runner.jobs(), p, m.mesh);
         surfaceMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        const surface::ExtractionStats& es = m.extractor->stats();
+        surfaceCost_ = {es.binMs, es.fieldMeshMs, es.mergeMs, es.smoothMs};
         m.input.surface = render::makeMeshView(m.mesh);
     }
 #endif

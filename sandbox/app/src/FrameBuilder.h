@@ -31,6 +31,11 @@ public:
     // the camera).
     void bounds(Vec3f& lo, Vec3f& hi) const;
     double lastSurfaceMs() const { return surfaceMs_; }
+    // The last surface extraction's stages [ms] (SurfaceExtractor's ExtractionStats).
+    struct SurfaceCost {
+        double binMs = 0, fieldMeshMs = 0, mergeMs = 0, smoothMs = 0;
+    };
+    SurfaceCost lastSurfaceCost() const { return surfaceCost_; }
     std::size_t triangles() const;
 
 #if MN_HAVE_RENDER
@@ -46,6 +51,7 @@ public:
 private:
     std::unique_ptr<Impl> impl_;
     double surfaceMs_ = 0;
+    SurfaceCost surfaceCost_;
 };
 
 }  // namespace mn::app

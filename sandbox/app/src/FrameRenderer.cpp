@@ -1,5 +1,8 @@
 #include "FrameRenderer.h"
 
+#include <algorithm>
+#include <chrono>
+
 #include "FrameBuilder.h"
 #include "Scene.h"
 #include "SceneRunner.h"
@@ -27,17 +30,39 @@ public:
           camera_(builder_.initialCamera(float(config_.width) / float(config_.height))) {}
 
     void renderAndSave(SceneRunner& runner, const std::string& pngPath) override {
+        using Clock = std::chrono::steady_clock;
+        auto ms = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
         context_.makeCurrent();
+        const auto t0 = Clock::now();
         const render::FrameInput& in =
             builder_.build(runner, config_.view, config_.particleColor, config_.drawBubbles);
+        const auto t1 = Clock::now();
         {
             MN_TRACE_ZONE(runner.jobs().trace(), "render.frame");
             renderer_.render(context_.target(), camera_, in);
             context_.present();
         }
+        const auto t2 = Clock::now();
         const render::Image img = context_.capture();
+        const auto t3 = Clock::now();
         writePng(pngPath, img.width, img.height, img.rgba, false);
+        const auto t4 = Clock::now();
+        const double surface = config_.view != render::ViewMode::Particles ? builder_.lastSurfaceMs() : 0.0;
+        if (config_.view != render::ViewMode::Particles) {
+            const FrameBuilder::SurfaceCost s = builder_.lastSurfaceCost();
+            cost_.add("surface", surface);
+            cost_.add("surface.bin", s.binMs);
+            cost_.add("surface.field+mesh", s.fieldMeshMs);
+            cost_.add("surface.merge", s.mergeMs);
+            cost_.add("surface.smooth", s.smoothMs);
+        }
+        cost_.add("build", std::max(0.0, ms(t0, t1) - surface));
+        cost_.add("render", ms(t1, t2));
+        cost_.add("capture", ms(t2, t3));
+        cost_.add("png", ms(t3, t4));
+        cost_.endFrame();
     }
+    const FrameCost& cost() const override { return cost_; }
 
 private:
     render::RenderConfig config_;
@@ -45,6 +70,7 @@ private:
     render::Renderer renderer_;
     FrameBuilder builder_;
     render::OrbitCamera camera_;
+    FrameCost cost_;
 };
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <memory>
 #include <string>
 
+#include "FrameCost.h"
+
 namespace mn::app {
 
 class SceneRunner;
@@ -18,6 +20,9 @@ public:
     static std::unique_ptr<FrameRenderer> createHeadless(const Scene& scene, std::string* why);
     // Renders the runner's current state and writes a PNG (throws OutputError).
     virtual void renderAndSave(SceneRunner& runner, const std::string& pngPath) = 0;
+    // Per-frame cost of the frames so far, by stage: surface (and its stages), build (the
+    // rest of the frame's input), render, capture (pixels read back), png.
+    virtual const FrameCost& cost() const = 0;
 };
 
 }  // namespace mn::app

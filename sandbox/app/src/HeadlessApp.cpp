@@ -271,6 +271,8 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
             noteOutputError(e);
         }
     }
+    FrameCost frameCost;
+    if (renderer) frameCost = renderer->cost();
     renderer.reset();
 
     const double simTime = runner->time();
@@ -331,6 +333,7 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
         m["realTimeFactor"] = wall > 0 ? simTime / wall : 0.0;
         m["simulationRealTimeFactor"] = st.simulationWall > 0 ? simTime / st.simulationWall : 0.0;
         m["systems"] = timingsToJson(runner->engine().timings());
+        if (frameCost.frames() > 0) m["frameCost"] = frameCost.json();
         m["counts"] = runner->statsJson();
         m["audio"] = runner->audio().description();
         m["estimate"] = {{"particles", scene.estimate.total()}, {"bytes", scene.estimate.bytes}};
@@ -372,6 +375,7 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
             << " real time) on " << runner->threadCount() << " thread(s)\n"
             << "outputs in " << std::filesystem::absolute(oc.dir).lexically_normal().string() << "/:";
     if (st.pngFrames) summary << "\n  frames/frame_*.png   " << st.pngFrames << " PNG frames";
+    if (frameCost.frames() > 0) summary << "\n  per frame (mean ms)  " << frameCost.summary();
     if (wav)
         summary << "\n  sound.wav            " << double(wav->framesWritten()) / wav->sampleRate()
                 << " s, " << wav->sampleRate() << " Hz, peak " << wav->peak();
