@@ -31,6 +31,8 @@
 #include <thread>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "minnaert/audio/AudioStream.h"
 #include "minnaert/audio/Mixer.h"
 #include "minnaert/audio/PacedOutput.h"
@@ -118,38 +120,7 @@ MixResult measureMix(int voices, double audioSeconds, int bufferFrames, Interpol
 #if MN_BENCH_AUDIO_LOADED
 namespace {
 
-int loadedRun(int argc, char** argv) {
-    mn::app::AudioLoadOptions o;
-    o.seconds = 60;
-    std::string csv = "out/bench/audio_load.csv", label;
-    bool strict = false;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) {
-                std::fprintf(stderr, "bench_audio: %s needs a value\n", a.c_str());
-                std::exit(2);
-            }
-            return argv[++i];
-        };
-        if (a == "--loaded") continue;
-        else if (a == "--seconds") o.seconds = std::atof(value().c_str());
-        else if (a == "--scene") o.scene = value();
-        else if (a == "--device") o.device = value();
-        else if (a == "--threads") o.threads = std::atoi(value().c_str());
-        else if (a == "--priority") o.priority = value();
-        else if (a == "--buffer") o.bufferFrames = std::atoi(value().c_str());
-        else if (a == "--latency") o.latency = std::atof(value().c_str());
-        else if (a == "--label") label = value();
-        else if (a == "--csv") csv = value();
-        else if (a == "--strict") strict = true;
-        else {
-            std::fprintf(stderr, "usage: bench_audio --loaded [--seconds S] [--scene FILE] [--device paced|sdl] [--threads N]\n"
-                                 "       [--priority realtime|raised|normal] [--buffer FRAMES] [--latency SECONDS]\n"
-                                 "       [--label TEXT] [--csv PATH] [--strict]\n");
-            return 2;
-        }
-    }
+int loadedRun(mn::app::AudioLoadOptions o, std::string csv, std::string label, bool strict) {
     o.report = [](double wall, const mn::app::AudioPipeline::LiveFigures& f) {
         std::printf("  %6.0f s: callbacks %llu, underruns %llu, late callbacks %llu, events %llu, late %llu, p99 %.2f ms, max %.2f ms\n",
                     wall, (unsigned long long)f.callbacks, (unsigned long long)f.underruns(),
@@ -230,34 +201,55 @@ int loadedRun(int argc, char** argv) {
 #endif
 
 int main(int argc, char** argv) {
-    for (int i = 1; i < argc; ++i)
-        if (!std::strcmp(argv[i], "--loaded")) {
-#if MN_BENCH_AUDIO_LOADED
-            return loadedRun(argc, argv);
-#else
-            std::fprintf(stderr, "bench_audio: --loaded needs the sandbox app (MN_BUILD_APP) and its modules\n");
-            return 2;
-#endif
-        }
     std::string csv = "out/bench/audio.csv";
     double seconds = 2.0;
-    bool quick = false;
+    bool quick = false, loaded = false;
     Interpolation mode = Interpolation::Linear;
-    for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--csv") && i + 1 < argc) csv = argv[++i];
-        else if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc) seconds = std::atof(argv[++i]);
-        else if (!std::strcmp(argv[i], "--quick")) quick = true;
-        else if (!std::strcmp(argv[i], "--interpolation") && i + 1 < argc) {
-            const std::string m = argv[++i];
-            if (!interpolationFromName(m, mode)) {
-                std::fprintf(stderr, "bench_audio: --interpolation must be none, linear or cubic, not '%s'\n", m.c_str());
-                return 2;
-            }
-        } else {
-            std::fprintf(stderr, "usage: bench_audio [--csv PATH] [--seconds S] [--quick] [--interpolation none|linear|cubic]\n");
-            return 2;
-        }
+    std::string interpolation = "linear";
+    CLI::App app{"bench_audio: voices mixed per core, callback share, latency, offline speed; "
+                 "--loaded: live sound fed by a real simulation (docs/AUDIO.md \"Under load\")"};
+    app.add_option("--csv", csv, "CSV output (default out/bench/audio.csv; --loaded: out/bench/audio_load.csv, appended)");
+    CLI::Option* secondsOpt = app.add_option("--seconds", seconds, "audio seconds per measurement (--loaded: wall time, default 60)")
+                                  ->check(CLI::Number)->check(CLI::Range(1e-3, 1e9));
+    app.add_flag("--quick", quick, "0.5 s per measurement");
+    app.add_option("--interpolation", interpolation, "wave-table interpolation")
+        ->check(CLI::IsMember({"none", "linear", "cubic"}));
+    CLI::Option* loadedOpt = app.add_flag("--loaded", loaded, "live sound fed by a simulation on every worker");
+#if MN_BENCH_AUDIO_LOADED
+    mn::app::AudioLoadOptions lo;
+    std::string label;
+    bool strict = false;
+    int threads = 0, loadedBuffer = 0;
+    double latency = 0;
+    app.add_option("--scene", lo.scene, "--loaded: the scene that feeds the sound")->needs(loadedOpt);
+    app.add_option("--device", lo.device, "--loaded: the live device")->needs(loadedOpt)->check(CLI::IsMember({"paced", "sdl"}));
+    CLI::Option* threadsOpt = app.add_option("--threads", threads, "--loaded: workers (default: the scene's policy)")
+                                  ->needs(loadedOpt)->check(CLI::Number)->check(CLI::Range(1, 1024));
+    app.add_option("--priority", lo.priority, "--loaded: the audio thread's priority")
+        ->needs(loadedOpt)->check(CLI::IsMember({"realtime", "raised", "normal"}));
+    CLI::Option* bufferOpt = app.add_option("--buffer", loadedBuffer, "--loaded: audio.bufferFrames")
+                                 ->needs(loadedOpt)->check(CLI::Number)->check(CLI::Range(16, 65536));
+    CLI::Option* latencyOpt = app.add_option("--latency", latency, "--loaded: audio.latency [s]")
+                                  ->needs(loadedOpt)->check(CLI::Number)->check(CLI::Range(0.0, 10.0));
+    app.add_option("--label", label, "--loaded: the CSV row's label")->needs(loadedOpt);
+    app.add_flag("--strict", strict, "--loaded: exit 1 unless 0 underruns, late < 0.1 %, p99 <= 15 ms")->needs(loadedOpt);
+#endif
+    CLI11_PARSE(app, argc, argv);
+    if (loaded) {
+#if MN_BENCH_AUDIO_LOADED
+        lo.seconds = secondsOpt->count() ? seconds : 60;
+        if (threadsOpt->count()) lo.threads = threads;
+        if (bufferOpt->count()) lo.bufferFrames = loadedBuffer;
+        if (latencyOpt->count()) lo.latency = latency;
+        return loadedRun(lo, app.get_option("--csv")->count() ? csv : "out/bench/audio_load.csv", label, strict);
+#else
+        (void)loadedOpt;
+        std::fprintf(stderr, "bench_audio: --loaded needs the sandbox app (MN_BUILD_APP) and its modules\n");
+        return 2;
+#endif
     }
+    (void)secondsOpt;
+    interpolationFromName(interpolation, mode);
     if (quick) seconds = 0.5;
     std::vector<Row> rows;
     const int bufferFrames = 256;

@@ -13,6 +13,7 @@
 // --sph <solver> (when built with the sph module) one SPH step of a liquid block
 // of the same total particle count, wall and CPU, and the CPU ratio (the goal:
 // clustering + tracking under a tenth of an SPH step).
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -30,6 +31,7 @@
 
 #if MN_BENCH_WITH_SPH
 #include "minnaert/engine/Config.h"
+#include "minnaert/sph/PressureSolver.h"
 #include "minnaert/sph/SceneConfig.h"
 #include "minnaert/sph/Simulation.h"
 #endif
@@ -51,18 +53,6 @@ double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
 }
-std::vector<long> parseList(const std::string& s) {
-    std::vector<long> out;
-    std::size_t p = 0;
-    while (p < s.size()) {
-        const std::size_t q = s.find(',', p);
-        out.push_back(std::stol(s.substr(p, q == std::string::npos ? std::string::npos : q - p)));
-        if (q == std::string::npos) break;
-        p = q + 1;
-    }
-    return out;
-}
-
 struct Scene {
     std::vector<Vec3f> position, velocity;
     std::vector<std::uint8_t> phase;
@@ -143,25 +133,19 @@ int main(int argc, char** argv) {
     std::vector<long> sizes = {1000, 10000, 100000};
     std::vector<long> threads = {1, 2};
     std::string sphSolver;  // empty: no SPH comparison
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        auto next = [&]() -> std::string {
-            if (i + 1 >= argc) {
-                std::fprintf(stderr, "bench_bubbles: %s needs a value\n", a.c_str());
-                std::exit(2);
-            }
-            return argv[++i];
-        };
-        if (a == "--csv") csv = next();
-        else if (a == "--frames") frames = std::max(1, std::atoi(next().c_str()));
-        else if (a == "--sizes") sizes = parseList(next());
-        else if (a == "--threads") threads = parseList(next());
-        else if (a == "--sph") sphSolver = next();
-        else {
-            std::fprintf(stderr, "usage: bench_bubbles [--csv PATH] [--frames N] [--sizes a,b,c] [--threads 1,2] [--sph wcsph|dfsph|...]\n");
-            return a == "--help" ? 0 : 2;
-        }
-    }
+    CLI::App app{"bench_bubbles: cost of the per-frame bubble work against the air particle count"};
+    app.add_option("--csv", csv, "CSV output");
+    app.add_option("--frames", frames, "frames timed per case")->check(CLI::Number)->check(CLI::Range(1, 100000));
+    app.add_option("--sizes", sizes, "air particle counts, comma-separated")
+        ->delimiter(',')->check(CLI::Number)->check(CLI::Range(1L, 100000000L));
+    app.add_option("--threads", threads, "thread counts, comma-separated")->delimiter(',')->check(CLI::Number)->check(CLI::Range(1L, 1024L));
+    CLI::Option* sphOpt = app.add_option("--sph", sphSolver, "also time one SPH step of this solver (wcsph, dfsph, ...)");
+#if MN_BENCH_WITH_SPH
+    sphOpt->check(CLI::IsMember(mn::sph::pressureSolverNames()));
+#else
+    (void)sphOpt;
+#endif
+    CLI11_PARSE(app, argc, argv);
     const float dx = 0.01f;
     std::vector<std::string> rows;
     std::printf("%8s %9s %8s %7s %10s %9s %10s %9s %9s %9s %9s %7s\n", "threads", "air", "total", "bubbles",

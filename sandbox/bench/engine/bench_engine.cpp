@@ -1,6 +1,7 @@
 // Engine overheads: per job-graph node, per parallelFor chunk, ring throughput
 // (single items and bulk), one trace zone. Prints figures and writes CSV.
 //   bench_engine [--csv PATH] [--quick]
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -111,14 +112,10 @@ double traceZoneNs(int zones) {
 int main(int argc, char** argv) {
     std::string csv = "out/bench/engine.csv";
     bool quick = false;
-    for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--csv") && i + 1 < argc) csv = argv[++i];
-        else if (!std::strcmp(argv[i], "--quick")) quick = true;
-        else {
-            std::fprintf(stderr, "usage: bench_engine [--csv PATH] [--quick]\n");
-            return 2;
-        }
-    }
+    CLI::App app{"bench_engine: job-graph node, parallelFor chunk, ring and trace-zone overheads"};
+    app.add_option("--csv", csv, "CSV output");
+    app.add_flag("--quick", quick, "fewer repetitions");
+    CLI11_PARSE(app, argc, argv);
     const int reps = quick ? 200 : 5000;
     std::vector<Row> rows;
     for (unsigned threads : {1u, 2u}) {

@@ -9,6 +9,7 @@
 // Frame time = Renderer::render + glFinish (wall clock), so it includes the
 // upload of the frame's mesh and the GPU (here: CPU rasteriser) work. The
 // PNG capture (readback + encode) is timed separately.
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -67,29 +68,15 @@ render::OrbitCamera benchCamera() {
 
 int main(int argc, char** argv) {
     Options o;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        auto next = [&]() -> std::string {
-            if (i + 1 >= argc) {
-                std::fprintf(stderr, "bench_render: %s needs a value\n", a.c_str());
-                std::exit(2);
-            }
-            return argv[++i];
-        };
-        if (a == "--frames") o.frames = std::max(1, std::atoi(next().c_str()));
-        else if (a == "--width") o.width = std::max(16, std::atoi(next().c_str()));
-        else if (a == "--height") o.height = std::max(16, std::atoi(next().c_str()));
-        else if (a == "--samples") o.samples = std::max(1, std::atoi(next().c_str()));
-        else if (a == "--csv") o.csv = next();
-        else if (a == "--png") o.png = next();
-        else if (a == "--picture-only") o.pictureOnly = true;
-        else {
-            std::fprintf(stderr,
-                         "usage: bench_render [--frames N] [--width W] [--height H] [--samples S] [--csv PATH] "
-                         "[--png PATH] [--picture-only]\n");
-            return a == "--help" ? 0 : 2;
-        }
-    }
+    CLI::App app{"bench_render: headless frame time of the renderer on a synthetic pool scene"};
+    app.add_option("--frames", o.frames, "frames timed per run")->check(CLI::Number)->check(CLI::Range(1, 100000));
+    app.add_option("--width", o.width, "frame width [px]")->check(CLI::Number)->check(CLI::Range(16, 16384));
+    app.add_option("--height", o.height, "frame height [px]")->check(CLI::Number)->check(CLI::Range(16, 16384));
+    app.add_option("--samples", o.samples, "MSAA samples")->check(CLI::Number)->check(CLI::Range(1, 64));
+    app.add_option("--csv", o.csv, "CSV output");
+    app.add_option("--png", o.png, "the first run's frame as PNG");
+    app.add_flag("--picture-only", o.pictureOnly, "first run only: quick picture");
+    CLI11_PARSE(app, argc, argv);
 
     const std::vector<Run> runs = {
         {"surface+bubbles", 300, 400, 0, o.samples, render::ViewMode::Surface},

@@ -1,5 +1,6 @@
+find_package(CLI11 CONFIG REQUIRED)
 add_executable(bench_sph bench_sph.cpp)
-target_link_libraries(bench_sph PRIVATE minnaert::sph minnaert::flags)
+target_link_libraries(bench_sph PRIVATE minnaert::sph minnaert::flags CLI11::CLI11)
 set(_mn_sph_root ${CMAKE_SOURCE_DIR})
 if(MN_ROOT)
   set(_mn_sph_root ${MN_ROOT})

@@ -16,6 +16,7 @@
 // again with the baseline (SSE2 or scalar) ones: the `solver` column names which.
 // The steps take the AVX-512 tests where the CPU has them; MN_SPH_NO_AVX512=1 turns
 // them off for the whole run.
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -206,30 +207,18 @@ int main(int argc, char** argv) {
     int steps = 20;
     double simSeconds = 0.5, referenceSeconds = 0;
     float simSpacing = 0.0117f;
-    const char* usage =
-        "usage: bench_sph [--csv PATH] [--large] [--steps N] [--sim-seconds S] [--sim-spacing M] [--only-search]\n"
-        "                 [--reference-seconds S]\n";
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        if (a == "--csv" && i + 1 < argc) csv = argv[++i];
-        else if (a == "--large") large = true;
-        else if (a == "--only-search") onlySearch = true;
-        else if (a == "--steps" && i + 1 < argc) steps = std::atoi(argv[++i]);
-        else if (a == "--sim-seconds" && i + 1 < argc) simSeconds = std::atof(argv[++i]);
-        else if (a == "--sim-spacing" && i + 1 < argc) simSpacing = float(std::atof(argv[++i]));
-        else if (a == "--reference-seconds" && i + 1 < argc) referenceSeconds = std::atof(argv[++i]);
-        else {
-            std::fprintf(stderr, "%s", usage);
-            return 2;
-        }
-    }
-    if (steps < 0 || !(simSeconds >= 0) || !(referenceSeconds >= 0) || !(simSpacing >= 0.003f && simSpacing <= 0.05f)) {
-        std::fprintf(stderr,
-                     "bench_sph: --steps must be >= 0, --sim-seconds and --reference-seconds >= 0, --sim-spacing in "
-                     "[0.003, 0.05] m\n%s",
-                     usage);
-        return 2;
-    }
+    CLI::App app{"bench_sph: neighbour search and full dam-break steps, both solvers, 1 and 2 threads"};
+    app.add_option("--csv", csv, "CSV output");
+    app.add_flag("--large", large, "also 200k particles");
+    app.add_option("--steps", steps, "steps per step benchmark (0: none)")->check(CLI::Number)->check(CLI::Range(0.0, 1e9));
+    app.add_flag("--only-search", onlySearch, "the neighbour search only");
+    app.add_option("--sim-seconds", simSeconds, "run the dam break this long per solver at 50k [s]")
+        ->check(CLI::Number)->check(CLI::Range(0.0, 1e9));
+    app.add_option("--sim-spacing", simSpacing, "particle spacing of that run [m]")->check(CLI::Number)->check(CLI::Range(0.003f, 0.05f));
+    app.add_option("--reference-seconds", referenceSeconds,
+                   "run scenes/dam_break_reference.json this long with DFSPH on 2 threads [s]")
+        ->check(CLI::Number)->check(CLI::Range(0.0, 1e9));
+    CLI11_PARSE(app, argc, argv);
     std::vector<Row> rows;
     std::vector<std::size_t> sizes{50000};
     if (large) sizes.push_back(200000);

@@ -10,6 +10,7 @@
 //    times that (spacing / 10^(1/3)).
 // 3. --validate T: simulate each thesis scene for T simulated seconds and report
 //    stable (finite, nothing lost, air displacement per step < h) or the error.
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -83,28 +84,19 @@ int main(int argc, char** argv) {
     bool bench = true;
     std::string stepLog;  // --step-log FILE: one CSV row per step of the validation run
     unsigned long long dumpStep = 0;  // --dump-step N: particles of step N to <step-log>.particles.csv
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        auto next = [&]() -> std::string {
-            if (i + 1 >= argc) {
-                std::fprintf(stderr, "bench_twophase: %s needs a value\n", a.c_str());
-                std::exit(2);
-            }
-            return argv[++i];
-        };
-        if (a == "--csv") csv = next();
-        else if (a == "--threads") threads = unsigned(std::stoul(next()));
-        else if (a == "--steps") steps = std::stoi(next());
-        else if (a == "--validate") validate = std::stod(next());
-        else if (a == "--scene") only = next();
-        else if (a == "--no-bench") bench = false;
-        else if (a == "--step-log") stepLog = next();
-        else if (a == "--dump-step") dumpStep = std::stoull(next());
-        else {
-            std::fprintf(stderr, "usage: bench_twophase [--csv PATH] [--threads N] [--steps N] [--validate SECONDS [--scene NAME|FILE.json]] [--step-log CSV [--dump-step N]] [--no-bench]\n");
-            return 2;
-        }
-    }
+    CLI::App app{"bench_twophase: cost of the air phase and time per step at the thesis's scale"};
+    app.add_option("--csv", csv, "CSV output");
+    app.add_option("--threads", threads, "worker threads")->check(CLI::Number)->check(CLI::Range(1u, 1024u));
+    app.add_option("--steps", steps, "steps per timed case")->check(CLI::Number)->check(CLI::Range(1, 10000000));
+    CLI::Option* validateOpt = app.add_option("--validate", validate, "simulate each thesis scene this long [s]")
+                                   ->check(CLI::Number)->check(CLI::Range(1e-3, 1e9));
+    app.add_option("--scene", only, "--validate: this scene only (NAME or FILE.json)")->needs(validateOpt);
+    app.add_flag_function("--no-bench", [&](std::int64_t) { bench = false; }, "skip the timed cases");
+    CLI::Option* logOpt = app.add_option("--step-log", stepLog, "--validate: one CSV row per step to this file")
+                              ->needs(validateOpt);
+    app.add_option("--dump-step", dumpStep, "--step-log: the particles of step N to <step-log>.particles.csv")
+        ->needs(logOpt);
+    CLI11_PARSE(app, argc, argv);
     const std::string root = MN_SOURCE_DIR;
     auto jobs = makeJobSystem(threads);
     std::vector<std::string> rows;
