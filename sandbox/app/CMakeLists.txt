@@ -3,14 +3,13 @@
 # Everything but main() lives in the static library mn_sandbox_core, so the
 # tests (tests/sandbox) can link the output writers and the scene loader.
 # Modules are optional: each one that exists is linked and switched on with a
-# MN_HAVE_<MODULE> definition; a missing one leaves its hook empty.
+# MN_HAVE_<MODULE> definition; a missing one leaves its hook empty. The audio
+# module is required (sound.wav goes through its WAV writer, libsndfile).
 find_package(CLI11 CONFIG REQUIRED)
 find_package(SDL2 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MN_APP_IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(MN_APP_EPOXY REQUIRED IMPORTED_TARGET epoxy)
-pkg_check_modules(MN_APP_SNDFILE REQUIRED IMPORTED_TARGET sndfile)
-pkg_check_modules(MN_APP_STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(MN_APP_EBUR128 REQUIRED IMPORTED_TARGET libebur128)
 
 add_library(mn_sandbox_core STATIC
@@ -37,14 +36,12 @@ add_library(mn_sandbox_core STATIC
   src/output/MetricsWriter.cpp
   src/output/Mp4Encoder.cpp
   src/output/OutputDir.cpp
-  src/output/PngWriter.cpp
   src/output/SoundReport.cpp
-  src/output/VtuWriter.cpp
-  src/output/WavWriter.cpp)
+  src/output/VtuWriter.cpp)
 target_include_directories(mn_sandbox_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mn_sandbox_core PUBLIC minnaert::engine minnaert::flags
   CLI11::CLI11 SDL2::SDL2 PkgConfig::MN_APP_IMGUI PkgConfig::MN_APP_EPOXY
-  PkgConfig::MN_APP_SNDFILE PkgConfig::MN_APP_STB PkgConfig::MN_APP_EBUR128)
+  PkgConfig::MN_APP_EBUR128)
 target_compile_definitions(mn_sandbox_core PUBLIC MN_SANDBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 foreach(m sph bubbles acoustics audio surface render)

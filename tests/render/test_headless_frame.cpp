@@ -3,7 +3,10 @@
 // totally internally reflects, and a small scene matches a reference image.
 #include <cmath>
 #include <cstdlib>
+#include <cstdint>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include <doctest/doctest.h>
 
@@ -294,4 +297,33 @@ TEST_CASE("headless frame: a bubble with a non-positive radius is an error") {
     FrameInput frame;
     frame.bubbles = {c, r};
     CHECK_THROWS_WITH_AS(renderFrame(smallConfig(), testCamera(), frame), doctest::Contains("radius"), RenderError);
+}
+
+TEST_CASE("PNG writer: a bottom-up framebuffer decodes top row first; bad buffers and paths are errors") {
+    const int w = 8, h = 4;
+    std::vector<std::uint8_t> rgba(std::size_t(w * h * 4), 0);
+    for (int x = 0; x < w; ++x) {
+        rgba[std::size_t(x * 4)] = 255;  // first row = bottom: red
+        rgba[std::size_t(x * 4 + 3)] = 255;
+    }
+    const std::string path = test::testOutputPath("png/bottom_up.png");
+    writePng(path, w, h, rgba, true);
+    CHECK_FALSE(std::filesystem::exists(path + ".tmp"));
+    const Image back = readPng(path);
+    REQUIRE(back.width == w);
+    REQUIRE(back.height == h);
+    CHECK(back.pixel(0, h - 1)[0] == 255);  // the bottom row is red
+    CHECK(back.pixel(0, 0)[0] == 0);        // the top row is not
+    CHECK_THROWS_AS(writePng(test::testOutputPath("png/small.png"), 100, 100, rgba, false), RenderError);
+    CHECK_FALSE(std::filesystem::exists(test::testOutputPath("png/small.png")));
+    // A folder where the file should go: the error names the path, nothing is left behind.
+    const std::string dir = test::testOutputPath("png/is_a_dir.png");
+    std::filesystem::create_directories(dir + "/x");
+    try {
+        writePng(dir, w, h, rgba, false);
+        FAIL("writing over a folder did not throw");
+    } catch (const RenderError& e) {
+        CHECK(std::string(e.what()).find(dir) != std::string::npos);
+    }
+    CHECK_FALSE(std::filesystem::exists(dir + ".tmp"));
 }

@@ -1,6 +1,10 @@
 # Sandbox tests: the output writers and scene loading as units, and the
 # minnaert-sandbox executable run as a child process (shipped scenes headless,
-# bad scene files, an interrupted run).
+# bad scene files, an interrupted run). The output checks read PNG with
+# stb_image and WAV with libsndfile, as a user's tools would.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MN_TEST_SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+pkg_check_modules(MN_TEST_STB REQUIRED IMPORTED_TARGET stb)
 mn_add_test(test_sandbox
   SOURCES
     ChildProcess.cpp
@@ -14,7 +18,7 @@ mn_add_test(test_sandbox
     test_audio_pipeline.cpp
     test_bad_input.cpp
     test_audio_load.cpp
-  LIBS mn_sandbox_core
+  LIBS mn_sandbox_core PkgConfig::MN_TEST_SNDFILE PkgConfig::MN_TEST_STB
   LABELS sandbox)
 add_dependencies(test_sandbox minnaert-sandbox)
 target_compile_definitions(test_sandbox PRIVATE
@@ -28,7 +32,7 @@ mn_add_test(test_sandbox_fuzz
     ChildProcess.cpp
     OutputChecks.cpp
     test_fuzz.cpp
-  LIBS mn_sandbox_core
+  LIBS mn_sandbox_core PkgConfig::MN_TEST_SNDFILE PkgConfig::MN_TEST_STB
   LABELS fuzz)
 add_dependencies(test_sandbox_fuzz minnaert-sandbox)
 target_compile_definitions(test_sandbox_fuzz PRIVATE

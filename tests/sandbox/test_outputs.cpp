@@ -14,9 +14,8 @@
 #include "output/MetricsWriter.h"
 #include "output/OutputDir.h"
 #include "output/OutputError.h"
-#include "output/PngWriter.h"
 #include "output/VtuWriter.h"
-#include "output/WavWriter.h"
+#include <minnaert/audio/WavFile.h>
 
 using namespace mn;
 using namespace mn::app;
@@ -70,7 +69,8 @@ TEST_CASE("PVD index lists each snapshot with its time and stays valid after eve
 TEST_CASE("WAV stays readable while it is written and has exactly the samples written") {
     const std::string dir = testOutDir("wav");
     const std::string path = dir + "/s.wav";
-    WavWriter w(path, 48000, 2);
+    // The app's sound.wav settings.
+    audio::WavWriter w(path, 2, 48000, audio::WavFormat{.pcm16 = true, .headerAlwaysCurrent = true});
     std::vector<float> block(2 * 1600);
     for (std::size_t i = 0; i < 1600; ++i)
         block[2 * i] = block[2 * i + 1] = 0.5f * float(std::sin(2 * M_PI * 440 * double(i) / 48000));
@@ -86,20 +86,7 @@ TEST_CASE("WAV stays readable while it is written and has exactly the samples wr
     CHECK(end.sampleRate == 48000);
     CHECK(end.channels == 2);
     CHECK(end.peak == doctest::Approx(0.5).epsilon(0.01));
-}
-
-TEST_CASE("PNG from a bottom-up framebuffer decodes top row first") {
-    const std::string dir = testOutDir("png");
-    const int w = 8, h = 4;
-    std::vector<std::uint8_t> rgba(std::size_t(w * h * 4), 0);
-    for (int x = 0; x < w; ++x) rgba[std::size_t(x * 4)] = 255;  // first row = bottom: red
-    writePng(dir + "/f.png", w, h, rgba, true);
-    const PngInfo p = readPngInfo(dir + "/f.png");
-    REQUIRE(p.ok);
-    CHECK(p.width == w);
-    CHECK(p.height == h);
-    CHECK_FALSE(p.uniform);
-    CHECK_THROWS_AS(writePng(dir + "/small.png", 100, 100, rgba, false), OutputError);
+    CHECK(w.peak() == doctest::Approx(0.5).epsilon(0.01));
 }
 
 TEST_CASE("Output folder that cannot be made is an OutputError naming it") {

@@ -1,5 +1,7 @@
 #include "minnaert/audio/WavFile.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
@@ -31,8 +33,9 @@ void writeWav(const std::string& path, std::span<const float> interleaved, int c
     w.close();
 }
 
-WavWriter::WavWriter(const std::string& path, int channels, int sampleRate, bool pcm16)
-    : channels_(channels), path_(path) {
+WavWriter::WavWriter(const std::string& path, int channels, int sampleRate, WavFormat format)
+    : channels_(channels), sampleRate_(sampleRate), path_(path) {
+    const bool pcm16 = format.pcm16;
     if (channels <= 0 || sampleRate <= 0)
         throw std::invalid_argument("WavWriter '" + path + "': channels and sample rate must be > 0");
     const std::filesystem::path p(path);
@@ -46,6 +49,7 @@ WavWriter::WavWriter(const std::string& path, int channels, int sampleRate, bool
     info.format = SF_FORMAT_WAV | (pcm16 ? SF_FORMAT_PCM_16 : SF_FORMAT_FLOAT);
     SNDFILE* f = sf_open(path.c_str(), SFM_WRITE, &info);
     if (!f) throw std::runtime_error("WavWriter: cannot create '" + path + "': " + sf_strerror(nullptr));
+    if (format.headerAlwaysCurrent) sf_command(f, SFC_SET_UPDATE_HEADER_AUTO, nullptr, SF_TRUE);
     if (pcm16) sf_command(f, SFC_SET_CLIPPING, nullptr, SF_TRUE);
     file_ = f;
 }
@@ -54,6 +58,8 @@ WavWriter::~WavWriter() { close(); }
 
 void WavWriter::write(std::span<const float> interleaved) {
     if (!file_) throw std::logic_error("WavWriter '" + path_ + "': write after close");
+    if (interleaved.empty()) return;
+    for (float x : interleaved) peak_ = std::max(peak_, std::fabs(x));
     const sf_count_t frames = sf_count_t(interleaved.size() / std::size_t(channels_));
     const sf_count_t put = sf_writef_float(static_cast<SNDFILE*>(file_), interleaved.data(), frames);
     if (put != frames)
@@ -63,7 +69,10 @@ void WavWriter::write(std::span<const float> interleaved) {
 }
 
 void WavWriter::close() {
-    if (file_) sf_close(static_cast<SNDFILE*>(file_));
+    if (file_) {
+        sf_write_sync(static_cast<SNDFILE*>(file_));
+        sf_close(static_cast<SNDFILE*>(file_));
+    }
     file_ = nullptr;
 }
 

@@ -1,8 +1,12 @@
 #include "minnaert/render/Image.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <vector>
 
 #include <stb_image.h>
 #include <stb_image_write.h>
@@ -11,17 +15,55 @@
 
 namespace mn::render {
 
-void writePng(const std::string& path, const Image& image) {
-    if (image.width <= 0 || image.height <= 0 ||
-        image.rgba.size() != std::size_t(image.width) * image.height * 4)
-        throw RenderError("writePng: " + path + ": image has no pixels or a wrong buffer size");
-    const std::filesystem::path p(path);
-    if (p.has_parent_path()) {
-        std::error_code ec;
-        std::filesystem::create_directories(p.parent_path(), ec);
+void writePng(const std::string& path, int width, int height, std::span<const std::uint8_t> rgba, bool bottomUp) {
+    const std::size_t stride = std::size_t(std::max(width, 0)) * 4;
+    if (width <= 0 || height <= 0 || rgba.size() < stride * std::size_t(height))
+        throw RenderError("writePng: " + path + ": frame buffer smaller than " + std::to_string(width) + "x" +
+                          std::to_string(height) + " RGBA");
+    std::vector<std::uint8_t> flipped;
+    const std::uint8_t* pixels = rgba.data();
+    if (bottomUp) {
+        flipped.resize(stride * std::size_t(height));
+        for (int y = 0; y < height; ++y)
+            std::memcpy(&flipped[stride * std::size_t(y)], rgba.data() + stride * std::size_t(height - 1 - y), stride);
+        pixels = flipped.data();
     }
-    if (!stbi_write_png(path.c_str(), image.width, image.height, 4, image.rgba.data(), image.width * 4))
-        throw RenderError("writePng: cannot write " + path);
+    // Encoded in memory, then written and checked: stb's own file writer ignores
+    // write errors (a full disk would leave a truncated PNG).
+    std::vector<char> png;
+    auto append = [](void* context, void* data, int size) {
+        auto* v = static_cast<std::vector<char>*>(context);
+        v->insert(v->end(), static_cast<const char*>(data), static_cast<const char*>(data) + size);
+    };
+    if (!stbi_write_png_to_func(append, &png, width, height, 4, pixels, int(stride)))
+        throw RenderError("writePng: " + path + ": cannot encode PNG");
+    const std::filesystem::path p(path);
+    std::error_code ec;
+    if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path(), ec);
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) throw RenderError("writePng: cannot create " + tmp + ": " + std::strerror(errno));
+        out.write(png.data(), std::streamsize(png.size()));
+        out.close();
+        if (!out) {
+            const int err = errno;
+            std::filesystem::remove(tmp, ec);
+            throw RenderError("writePng: cannot write " + tmp + ": " + std::strerror(err));
+        }
+    }
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) {
+        const std::string why = ec.message();
+        std::filesystem::remove(tmp, ec);
+        throw RenderError("writePng: cannot rename " + tmp + " to " + path + ": " + why);
+    }
+}
+
+void writePng(const std::string& path, const Image& image) {
+    if (image.rgba.size() != std::size_t(std::max(image.width, 0)) * std::size_t(std::max(image.height, 0)) * 4)
+        throw RenderError("writePng: " + path + ": image has no pixels or a wrong buffer size");
+    writePng(path, image.width, image.height, image.rgba, false);
 }
 
 Image readPng(const std::string& path) {

@@ -4,10 +4,10 @@
 #include "Scene.h"
 #include "SceneRunner.h"
 #include "output/OutputError.h"
-#include "output/PngWriter.h"
 
 #if MN_HAVE_RENDER
 #include <minnaert/render/GlContext.h>
+#include <minnaert/render/Image.h>
 #include <minnaert/render/RenderError.h>
 #include <minnaert/render/Renderer.h>
 #endif
@@ -36,7 +36,11 @@ public:
             context_.present();
         }
         const render::Image img = context_.capture();
-        writePng(pngPath, img.width, img.height, img.rgba, false);
+        try {
+            render::writePng(pngPath, img);
+        } catch (const render::RenderError& e) {
+            throw OutputError(e.what());
+        }
     }
 
 private:

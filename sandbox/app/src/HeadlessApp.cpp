@@ -11,6 +11,7 @@
 
 #include <minnaert/engine/Config.h>
 #include <minnaert/engine/Trace.h>
+#include <minnaert/audio/WavFile.h>
 #if MN_HAVE_RENDER
 #include <minnaert/render/OrbitCamera.h>
 #endif
@@ -30,7 +31,6 @@
 #include "output/OutputDir.h"
 #include "output/OutputError.h"
 #include "output/VtuWriter.h"
-#include "output/WavWriter.h"
 
 namespace mn::app {
 namespace {
@@ -83,7 +83,7 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
         std::cerr << "minnaert-sandbox: " << scene.path << ": the scene could not be set up: " << e.what() << '\n';
         return kExitSimulationFailed;
     }
-    std::unique_ptr<WavWriter> wav;
+    std::unique_ptr<audio::WavWriter> wav;
     std::unique_ptr<SoundAnalyzer> sound;  // sound_report.json
     std::unique_ptr<BubbleEventCsv> csv;
     std::unique_ptr<PvdIndex> pvd;
@@ -91,8 +91,14 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
     try {
         if (oc.wav) {
             sound = std::make_unique<SoundAnalyzer>(runner->audio().sampleRate(), run.frameDt());
-            wav = std::make_unique<WavWriter>(out->file("sound.wav"), runner->audio().sampleRate(),
-                                              runner->audio().channels());
+            try {
+                // 16-bit PCM, its header current after every frame (an interrupted run leaves a valid file).
+                wav = std::make_unique<audio::WavWriter>(out->file("sound.wav"), runner->audio().channels(),
+                                                         runner->audio().sampleRate(),
+                                                         audio::WavFormat{.pcm16 = true, .headerAlwaysCurrent = true});
+            } catch (const std::runtime_error& e) {
+                throw OutputError(e.what());
+            }
         }
         if (oc.bubbleEvents) csv = std::make_unique<BubbleEventCsv>(out->file("bubble_events.csv"));
         if (oc.snapshotsEvery > 0) pvd = std::make_unique<PvdIndex>(out->file("particles.pvd"));
@@ -210,7 +216,11 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
                 if (runner->bubbles())
                     for (double t : runner->bubbles()->impactTimes()) sound->addImpact(t);
                 runner->audio().renderTo(runner->time(), audio);
-                wav->write(audio);
+                try {
+                    wav->write(audio);
+                } catch (const std::runtime_error& e) {
+                    throw OutputError(e.what());
+                }
                 sound->addSamples(audio);
                 sound->setLimiter(runner->audio().limitedFrames());
             }
