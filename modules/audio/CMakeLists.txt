@@ -1,5 +1,6 @@
-# Audio: wave-table voices, mixer, outputs (SDL2, OpenAL Soft, WAV). Does not
-# depend on the bubbles module: it consumes mn::audio::VoiceEvent.
+# Audio: wave-table voices, mixer, outputs (SDL2, OpenAL Soft, WAV). It
+# consumes mn::audio::VoiceEvent; when the bubbles module is built it also has
+# the bubble-to-voice mapping (BubbleVoices.h) and links minnaert::bubbles.
 find_package(SDL2 CONFIG REQUIRED)
 find_package(OpenAL REQUIRED)
 find_package(Threads REQUIRED)
@@ -29,5 +30,10 @@ mn_add_module(audio
     src/WavRecorder.cpp
   LIBS Threads::Threads
   PRIVATE_LIBS SDL2::SDL2 OpenAL::OpenAL PkgConfig::SNDFILE)
+if(TARGET minnaert_bubbles)
+  target_sources(minnaert_audio PRIVATE src/BubbleVoices.cpp)
+  target_link_libraries(minnaert_audio PUBLIC minnaert::bubbles)
+  target_compile_definitions(minnaert_audio PUBLIC MN_AUDIO_HAS_BUBBLE_VOICES=1)
+endif()
 # The mixer's inner loops: let GCC vectorise them at -O2 too.
 set_source_files_properties(src/Mixer.cpp PROPERTIES COMPILE_OPTIONS "-O3")

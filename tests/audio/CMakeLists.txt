@@ -9,6 +9,7 @@ mn_add_test(test_audio
     test_config.cpp
     test_realtime.cpp
     test_load.cpp
+    test_bubble_voices.cpp
   LIBS minnaert::audio OpenAL::OpenAL ${CMAKE_DL_LIBS}
   LABELS audio)
 target_include_directories(test_audio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

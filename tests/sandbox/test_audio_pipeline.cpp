@@ -22,6 +22,7 @@
 #include "Scene.h"
 
 #if MN_HAVE_AUDIO
+#include <minnaert/bubbles/BubbleEvent.h>
 
 using namespace mn;
 using namespace mn::app;
@@ -51,29 +52,30 @@ Scene sceneFor(const Path& p) {
     return s;
 }
 
-BubbleEventRow bubble(double time, double x, double y, double z, double amplitude = 0.3) {
-    BubbleEventRow r;
-    r.time = time;
-    r.kind = "created";
-    r.radius = 0.001;
-    r.x = x, r.y = y, r.z = z;
-    r.frequency = 3000;
-    r.damping = 20;
-    r.amplitude = amplitude;
-    r.audible = true;
-    return r;
+bubbles::BubbleEvent bubble(double time, float x, float y, float z, float amplitude = 0.3f) {
+    bubbles::BubbleEvent e;
+    e.time = time;
+    e.kind = bubbles::BubbleEventKind::Created;
+    e.bubbleId = 1;
+    e.radius = 0.001f;
+    e.position = {x, y, z};
+    e.frequency = 3000;
+    e.decayRate = 20;
+    e.amplitude = amplitude;
+    e.flags = bubbles::kAudible;
+    return e;
 }
 
 // The app's loop at 60 frames/s: each frame pushes the events of [t0, t1), then renders to t1.
-std::vector<float> run(AudioPipeline& a, std::vector<BubbleEventRow> events, double seconds) {
+std::vector<float> run(AudioPipeline& a, std::vector<bubbles::BubbleEvent> events, double seconds) {
     const float p[3] = {0, 0, 0}, f[3] = {0, 0, -1}, u[3] = {0, 1, 0};
     a.setListener(p, f, u);
     std::vector<float> all, out;
     const int frames = int(std::lround(seconds * 60));
     for (int k = 1; k <= frames; ++k) {
         const double t0 = (k - 1) / 60.0, t1 = k / 60.0;
-        std::vector<BubbleEventRow> now;
-        for (const BubbleEventRow& e : events)
+        std::vector<bubbles::BubbleEvent> now;
+        for (const bubbles::BubbleEvent& e : events)
             if (e.time >= t0 && e.time < t1) now.push_back(e);
         a.push(now);
         a.renderTo(t1, out);
@@ -124,17 +126,18 @@ TEST_CASE("audio pipeline: a bubble 1 m to the left is at least 6 dB louder on t
 TEST_CASE("audio pipeline: a bubble that bursts stops ringing, another rings on, on every headless path") {
     // Two long rings (decay 2 /s); at 0.3 s bubble 7 bursts (a row that ends it, no voice of its own).
     auto ring = [](std::int64_t id, double freq) {
-        BubbleEventRow r = bubble(0.1, 0, 0, -1);
-        r.bubble = id;
-        r.frequency = freq;
-        r.damping = 2;
+        bubbles::BubbleEvent r = bubble(0.1, 0, 0, -1);
+        r.bubbleId = std::uint32_t(id);
+        r.frequency = float(freq);
+        r.decayRate = 2;
         return r;
     };
-    BubbleEventRow burst;
+    // Popped at the surface and not audible itself: it only ends bubble 7's ring.
+    bubbles::BubbleEvent burst;
     burst.time = 0.3;
-    burst.kind = "popped";
-    burst.bubble = 7;
-    burst.ends = 7;
+    burst.kind = bubbles::BubbleEventKind::Popped;
+    burst.flags = bubbles::kAtSurface;
+    burst.bubbleId = 7;
     auto level = [](const std::vector<float>& s, double t0, double t1) {
         double e = 0;
         for (std::size_t i = std::size_t(t0 * 48000) * 2; i < std::size_t(t1 * 48000) * 2; ++i) e += double(s[i]) * s[i];
@@ -160,10 +163,11 @@ TEST_CASE("audio pipeline: a bubble that bursts stops ringing, another rings on,
 }
 
 TEST_CASE("audio pipeline: the headless OpenAL path renders the same WAV twice, with and without HRTF") {
-    std::vector<BubbleEventRow> ev;
+    std::vector<bubbles::BubbleEvent> ev;
     for (int i = 0; i < 40; ++i) {
-        BubbleEventRow r = bubble(0.01 * i + 0.0003 * (i % 7), std::sin(i) * 0.5, 0.1, -0.5 - 0.02 * i, 0.1);
-        r.frequency = 500 + 97 * i;
+        bubbles::BubbleEvent r = bubble(0.01 * i + 0.0003 * (i % 7), float(std::sin(i) * 0.5), 0.1f,
+                                        float(-0.5 - 0.02 * i), 0.1f);
+        r.frequency = float(500 + 97 * i);
         ev.push_back(r);
     }
     for (const Path& p : kPaths) {
@@ -180,7 +184,7 @@ TEST_CASE("audio pipeline: the headless OpenAL path renders the same WAV twice, 
 }
 
 TEST_CASE("audio pipeline: loud voices engage the limiter on the mixer and on the OpenAL path") {
-    std::vector<BubbleEventRow> ev;
+    std::vector<bubbles::BubbleEvent> ev;
     for (int i = 0; i < 12; ++i) ev.push_back(bubble(0.02, 0.1 * i - 0.6, 0, -0.5, 1.0));
     for (const Path& p : kPaths) {
         CAPTURE(p.name);

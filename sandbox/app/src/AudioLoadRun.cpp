@@ -73,7 +73,6 @@ AudioLoadResult runAudioLoad(const AudioLoadOptions& opt) {
     }
 #endif
 
-    std::vector<BubbleEventRow> rows;
     const auto t0 = Clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
     r.loadStart = r.loadMax = load1();
@@ -95,8 +94,7 @@ AudioLoadResult runAudioLoad(const AudioLoadOptions& opt) {
         if (now >= opt.seconds) break;
         runner.advanceFrame();
         ++r.frames;
-        rows.assign(runner.frameEvents().begin(), runner.frameEvents().end());
-        live.push(rows);
+        live.push(runner.bubbleFrameEvents());
         if (runner.time() >= scene.run.duration - 1e-9) {
             simBase += runner.time();
             runner.reset();

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <thread>
@@ -26,6 +25,7 @@
 #endif
 
 #include <minnaert/audio/AudioOutput.h>
+#include <minnaert/audio/BubbleVoices.h>
 #include <minnaert/audio/AudioStream.h>
 #include <minnaert/audio/Limiter.h>
 #include <minnaert/audio/LiveClock.h>
@@ -263,46 +263,25 @@ std::string AudioPipeline::description() const {
     return "?";
 }
 
-void AudioPipeline::push(std::span<BubbleEventRow> rows) {
+void AudioPipeline::push(std::span<const bubbles::BubbleEvent> frameEvents) {
 #if MN_HAVE_AUDIO
     if (mode_ == Mode::None) return;
     Impl& a = *impl_;
     a.events.clear();
     a.releases.clear();
     spans_.clear();
-    for (BubbleEventRow& r : rows) {
-        if (r.ends >= 0) {
-            // The bubble burst or was absorbed: its ring stops (before this event's own voice,
-            // a pop of the same bubble, which the same time and a later push keep).
-            audio::VoiceEvent rel;
-            rel.time = r.time;
-            rel.bubbleId = std::uint32_t(r.ends);
-            rel.flags = audio::kVoiceRelease;
-            a.releases.push_back(rel);
-        }
-        if (!(r.frequency > 0) || !(r.amplitude > 0) || !r.audible) continue;
+    const audio::BubbleVoiceMapping mapping = audio::BubbleVoiceMapping::fromBank(*a.bank);
+    for (const bubbles::BubbleEvent& e : frameEvents) {
+        // The bubble burst or was absorbed: its ring stops (releases go first, so a pop of
+        // the same bubble at the same time keeps its own voice).
         audio::VoiceEvent v;
-        v.time = r.time;
-        v.frequency = float(r.frequency);
-        v.damping = float(r.damping);
-        v.glide = float(r.glide);
-        v.amplitude = float(r.amplitude);
-        v.position = {float(r.x), float(r.y), float(r.z)};
-        v.bubbleId = std::uint32_t(r.bubble);
-        v.waveform = audio::kToneWaveform;
-        if (std::strcmp(r.kind, "popped") == 0 && a.bank->size() > 1) {
-            // A burst: a one-shot pop table at its own pitch (the modelled pops
-            // are of 3 and 5 mm bubbles: pick the nearer).
-            v.waveform = (r.radius > 0.004 && a.bank->size() > 2) ? 2 : 1;
-            v.frequency = 0;
-            v.damping = 0;
-            v.glide = 0;
-        }
+        if (audio::bubbleRelease(e, v)) a.releases.push_back(v);
+        if (!audio::bubbleVoice(e, mapping, v)) continue;
         a.events.push_back(v);
         const audio::WaveTable& table = (*a.bank)[v.waveform];
         const double length = table.looped() ? (v.damping > 0 ? std::log(1000.0) / v.damping : 1e9)
                                              : double(table.length()) / table.sampleRate();
-        spans_.push_back({r.time, r.time + length});
+        spans_.push_back({e.time, e.time + length});
     }
     if (mode_ == Mode::Live) {
         // Live, the frame's events are due from the moment it is handed over, at their spacing in
@@ -327,7 +306,7 @@ void AudioPipeline::push(std::span<BubbleEventRow> rows) {
     requested_ += accepted;
     spans_.resize(std::min(spans_.size(), accepted));
 #else
-    (void)rows;
+    (void)frameEvents;
 #endif
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// Sound of a run: bubble events -> the audio module's VoiceEvents -> an
-// mn::audio::AudioStream (its SpscRing is the sim -> audio hand-off).
+// Sound of a run: the bubbles module's typed events -> VoiceEvents (the audio
+// module's bubble-to-voice mapping, BubbleVoices.h) -> an mn::audio::AudioStream,
+// whose SpscRing is the one sim -> audio thread hand-off.
 //   Offline (headless): a thread of the pipeline's own (named "audio" in the
 //     trace) is the stream's consumer, as a device callback would be.
 //     renderTo(simTime) hands it the frames of [previous end, simTime) and
@@ -34,10 +35,11 @@
 #include <string>
 #include <vector>
 
-#include "output/BubbleEventCsv.h"
-
 namespace mn {
 class Trace;
+}
+namespace mn::bubbles {
+struct BubbleEvent;
 }
 
 namespace mn::app {
@@ -79,9 +81,9 @@ public:
     // the live device, or "off".
     std::string description() const;
 
-    // Simulation thread: voices for this frame's audible bubble events
-    // (rows are marked audible when a voice was requested).
-    void push(std::span<BubbleEventRow> rows);
+    // Simulation thread: this frame's bubble events (with acoustics): releases of the
+    // bubbles they end, voices for the audible ones, into the stream's ring.
+    void push(std::span<const bubbles::BubbleEvent> frameEvents);
     // When each voice of the last push() sounds: from its event time until its ring
     // has decayed 60 dB (ln 1000 / damping) or its one-shot table ends [s].
     struct VoiceSpan {

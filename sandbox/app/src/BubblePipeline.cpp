@@ -11,6 +11,13 @@ namespace mn::app {
 BubblePipeline::BubblePipeline(bubbles::BubblePipeline* module) : module_(module) {}
 BubblePipeline::~BubblePipeline() = default;
 
+std::span<const bubbles::BubbleEvent> BubblePipeline::frameEvents() const {
+#if MN_HAVE_BUBBLES
+    if (module_) return module_->frameEvents();
+#endif
+    return {};
+}
+
 std::size_t BubblePipeline::liveBubbles() const {
 #if MN_HAVE_BUBBLES
     if (module_) return module_->tracker().liveCount();
@@ -97,14 +104,10 @@ void BubblePipeline::update(std::size_t particles, std::vector<BubbleEventRow>& 
         ++counts_[r.kind];
         rows.push_back(r);
     }
-    // The ring is the sim -> audio hand-off of the bubbles module: drain it
-    // every frame into voices (the audio pipeline picks tone or pop) and the
-    // releases of the bubbles that ended.
-    bubbles::BubbleEvent e;
-    std::vector<BubbleEventRow> voices;
-    while (module_->ring().pop(e))
-        if ((e.flags & bubbles::kAudible) || bubbles::endedBubble(e)) voices.push_back(toRow(e));
-    audio.push(voices);
+    // The frame's typed events go straight to the audio pipeline, which maps them to
+    // voices (audio::bubbleVoice / bubbleRelease) into the stream's ring: the one
+    // hand-off to the audio thread.
+    audio.push(module_->frameEvents());
 #else
     (void)particles, (void)rows, (void)audio;
 #endif

@@ -2,13 +2,15 @@
 // The app's side of the bubbles module (mn::bubbles::BubblesModule, frame
 // systems cluster -> track -> subgrid -> emit): after each frame it turns the
 // frame's events (with their acoustic parameters) into BubbleEventRows for the
-// CSV, drains the module's lock-free event ring into the audio pipeline's
-// voices, and keeps per-particle bubble ids for snapshots and the render.
+// CSV, hands the typed events to the audio pipeline (which maps them to voices
+// into the audio stream's ring), and keeps per-particle bubble ids for
+// snapshots and the render.
 // Without the bubbles module (or with "bubbles": {"enabled": false}) it
 // reports nothing.
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,7 @@
 
 namespace mn::bubbles {
 class BubblePipeline;
+struct BubbleEvent;
 }
 
 namespace mn::app {
@@ -30,11 +33,12 @@ public:
     BubblePipeline(const BubblePipeline&) = delete;
     BubblePipeline& operator=(const BubblePipeline&) = delete;
 
-    // After Engine::frame: appends this frame's events to rows and hands the
-    // ring's audible events to audio.
+    // After Engine::frame: appends this frame's events to rows and hands them to audio.
     void update(std::size_t particles, std::vector<BubbleEventRow>& rows, AudioPipeline& audio);
 
     bool active() const { return module_ != nullptr; }
+    // The last frame's typed events, with acoustics (empty without the module).
+    std::span<const bubbles::BubbleEvent> frameEvents() const;
     std::size_t liveBubbles() const;
     std::size_t subgridBubbles() const;
     // Bubble id per particle row of the last update (-1: none), for snapshots.

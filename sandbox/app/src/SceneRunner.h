@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -39,6 +40,7 @@ class TwoPhaseModule;
 #endif
 namespace mn::bubbles {
 class BubblePipeline;
+struct BubbleEvent;
 }
 
 namespace mn::app {
@@ -85,6 +87,8 @@ public:
     void snapshot(ParticleSnapshot& out) const;
     // Bubble events of the last frame.
     const std::vector<BubbleEventRow>& frameEvents() const { return frameEvents_; }
+    // The same, typed (what the audio pipeline takes).
+    std::span<const bubbles::BubbleEvent> bubbleFrameEvents() const;
     std::uint64_t totalEvents() const { return totalEvents_; }
     nlohmann::json statsJson() const;
     // Energy, speeds and density error against the plausible range (headless runs).
