@@ -4,8 +4,8 @@
 // occupied cell's 6 face neighbours are inside). Same layout and conventions as
 // mn::sph::NeighbourGrid (cellIndex = x + nx (y + ny z), ascending point indices
 // per cell, occupied cells ascending), kept here so the bubbles module builds
-// and tests without the SPH solver; a host that already has the SPH grid for
-// the same positions may copy it in through assign().
+// and tests without the SPH solver. It is always built from the points
+// (build()); nothing copies the SPH grid in.
 //
 // Build: point cells in parallel (engine parallelFor), then a serial counting
 // sort (stable, so each cell's points are ascending: deterministic).

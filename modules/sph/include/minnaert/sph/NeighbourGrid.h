@@ -1,6 +1,7 @@
 #pragma once
-// Uniform neighbour grid (thesis 3.1.3; public: the bubbles and surface modules
-// reuse it).
+// Uniform neighbour grid (thesis 3.1.3). Used by the SPH solvers only: the
+// bubbles module builds its own CellGrid (same layout) and surface extraction
+// its own grid over the same positions.
 //
 // Layout: cubic cells of edge `cellSize` (the SPH module uses the support
 // radius h) covering the bounding box of the points, padded by one cell on
