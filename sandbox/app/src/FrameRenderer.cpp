@@ -7,10 +7,10 @@
 #include "Scene.h"
 #include "SceneRunner.h"
 #include "output/OutputError.h"
-#include "output/PngWriter.h"
 
 #if MN_HAVE_RENDER
 #include <minnaert/render/GlContext.h>
+#include <minnaert/render/Image.h>
 #include <minnaert/render/RenderError.h>
 #include <minnaert/render/Renderer.h>
 #endif
@@ -45,7 +45,11 @@ public:
         const auto t2 = Clock::now();
         const render::Image img = context_.capture();
         const auto t3 = Clock::now();
-        writePng(pngPath, img.width, img.height, img.rgba, false);
+        try {
+            render::writePng(pngPath, img);
+        } catch (const render::RenderError& e) {
+            throw OutputError(e.what());
+        }
         const auto t4 = Clock::now();
         const double surface = config_.view != render::ViewMode::Particles ? builder_.lastSurfaceMs() : 0.0;
         if (config_.view != render::ViewMode::Particles) {
