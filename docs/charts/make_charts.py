@@ -13,8 +13,15 @@ PNG charts (and SVG with --svg) into CHART_DIR:
   scaling            time per particle-step against particles, 1 and 2 threads; speed-up
   sound_accuracy     oscillator error (dB) against cost per voice; radius rules' error
   knobs              cost of the same scene with each knob off
+  validation         the validation cases against their published references:
+                     hydrostatic pressure error against spacing (convergence) and
+                     cost, the tank's pressure against rho g d, the dam break's
+                     surge front against the experiments, its error against cost,
+                     and the reference library's dam break beside ours (anchor)
 With --page, the tables between <!-- BEGIN name --> and <!-- END name --> markers
 in that Markdown file are regenerated from the CSVs (the rest is left alone).
+A CSV_DIR written by `bench_sweep --only validation` fills the validation_*
+blocks (its machine.csv the validation_machine block).
 Needs Debian's python3-matplotlib (use /usr/bin/python3).
 """
 import argparse
@@ -25,6 +32,7 @@ import re
 import sys
 
 import matplotlib
+import matplotlib.ticker
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -257,6 +265,128 @@ def chart_knobs(rows, out_dir):
     save(fig, out_dir, "knobs")
 
 
+def chart_validation(runs, profile, front, reference, order, anchor, out_dir):
+    fig, axes = plt.subplots(2, 3, figsize=(12, 7))
+    markers = {"0.25": "<", "0.5": "v", "1": "o", "2": "^"}
+
+    def scatter(ax, sel, x_of, y_of):
+        for r in sel:
+            x, y = x_of(r), y_of(r)
+            if not (finite(x) and finite(y) and y > 0):
+                continue
+            ax.scatter(x, y, s=30, color=SOLVER_COLOURS.get(r["solver"], "grey"), alpha=0.8,
+                       marker=markers.get(r["dt_factor"], "s"), linewidths=0)
+            if r.get("is_default") == "1":
+                ax.scatter(x, y, s=90, facecolors="none", edgecolors="black", linewidths=1.1)
+
+    def front_line(ax, sel):
+        pts = [(num(r["cost_2t"]), num(r["error"])) for r in sel]
+        f = pareto(pts)
+        if f:
+            ax.plot([pts[i][0] for i in f], [pts[i][1] for i in f], "k--", lw=1)
+
+    orders = {(o["case"], o["metric"], o["solver"], o["dt_factor"]): num(o["order"]) for o in (order or [])}
+    # (a) hydrostatic pressure error against spacing
+    ax = axes[0, 0]
+    sel = [r for r in runs if r["case"] == "hydrostatic" and r["metric"] == "pressure_error"]
+    scatter(ax, sel, lambda r: num(r["spacing"]), lambda r: num(r["error"]))
+    for solver in dict.fromkeys(r["solver"] for r in sel):
+        pts = sorted((num(r["spacing"]), num(r["error"])) for r in sel
+                     if r["solver"] == solver and r["dt_factor"] == "1" and finite(num(r["error"])))
+        if pts:
+            q = orders.get(("hydrostatic", "pressure_error", solver, "1"), float("nan"))
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], color=SOLVER_COLOURS.get(solver, "grey"), lw=0.8,
+                    label=f"{solver}, factor 1" + (f": order {q:.2f}" if finite(q) else ""))
+    ax.set_xscale("log"), ax.set_yscale("log")
+    ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+    ax.set_xlabel("spacing [m]"), ax.set_ylabel("|p - rho g d| / (rho g H)")
+    ax.set_title("hydrostatic tank: pressure error")
+    ax.legend(fontsize=7)
+    ax.grid(True, which="both", alpha=0.25)
+    # (b) the tank's pressure against rho g d (finest stable default-factor run per solver)
+    ax = axes[0, 1]
+    if profile:
+        for solver in dict.fromkeys(r["solver"] for r in profile):
+            rows = [r for r in profile if r["solver"] == solver and r["dt_factor"] == "1"]
+            stable = {(r["solver"], r["spacing"]) for r in sel if finite(num(r["error"]))}
+            rows = [r for r in rows if (r["solver"], r["spacing"]) in stable]
+            if not rows:
+                continue
+            s = min(num(r["spacing"]) for r in rows)
+            rows = [r for r in rows if num(r["spacing"]) == s]
+            ax.plot([num(r["depth"]) for r in rows], [num(r["pressure"]) for r in rows], "o-", ms=3,
+                    color=SOLVER_COLOURS.get(solver, "grey"), label=f"{solver}, s = {1e3 * s:.3g} mm")
+        dmax = max(num(r["depth"]) for r in profile)
+        ax.plot([0, dmax], [0, 998.2 * 9.81 * dmax], "k--", lw=1, label="rho g d")
+        ax.legend(fontsize=7)
+    ax.set_xlabel("depth d [m]"), ax.set_ylabel("pressure [Pa], time-averaged")
+    ax.set_title("hydrostatic tank: pressure profile")
+    ax.grid(True, alpha=0.25)
+    # (c) hydrostatic error against cost
+    ax = axes[0, 2]
+    scatter(ax, sel, lambda r: num(r["cost_2t"]), lambda r: num(r["error"]))
+    front_line(ax, sel)
+    ax.set_xscale("log"), ax.set_yscale("log")
+    ax.set_xlabel("cost [wall s per simulated s, 2 threads]"), ax.set_ylabel("pressure error")
+    ax.set_title("hydrostatic tank: error against cost")
+    ax.grid(True, which="both", alpha=0.25)
+    # (d) dam-break front against the experiments
+    ax = axes[1, 0]
+    for series, mk in (("koshizuka_oka_1996", "s"), ("martin_moyce_1952_a1.125in", "D"),
+                       ("martin_moyce_1952_a2.25in", "P")):
+        pts = [(num(r["T"]), num(r["Z"])) for r in (reference or []) if r["series"] == series]
+        if pts:
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], mk, color="black", ms=4, mfc="none",
+                    label=series.replace("_", " "))
+    if front:
+        keys = list(dict.fromkeys((r["solver"], r["spacing"], r["dt_factor"]) for r in front))
+        shown = [k for k in keys if k[2] == "1"]
+        for k in shown:
+            rows = [r for r in front if (r["solver"], r["spacing"], r["dt_factor"]) == k]
+            spacings = sorted({num(x[1]) for x in shown if x[0] == k[0]})
+            shade = 0.35 + 0.65 * (spacings.index(num(k[1])) / max(1, len(spacings) - 1) if len(spacings) > 1 else 1)
+            ax.plot([num(r["T"]) for r in rows], [num(r["Z"]) for r in rows], color=SOLVER_COLOURS.get(k[0], "grey"),
+                    lw=0.6 + 1.2 * (1 - shade + 0.35), alpha=shade,
+                    label=f"{k[0]} {rows[0]['particles']} particles")
+    ax.set_xlim(0, 3.3), ax.set_ylim(0.9, 4.1)
+    ax.set_xlabel("T = t sqrt(2 g / a)"), ax.set_ylabel("Z = z / a")
+    ax.set_title("dam break: surge front")
+    ax.legend(fontsize=6, ncol=2)
+    ax.grid(True, alpha=0.25)
+    # (e) dam-break front error against cost
+    ax = axes[1, 1]
+    sel = [r for r in runs if r["case"] == "dambreak" and r["metric"] == "front_rms_vs_ko"]
+    scatter(ax, sel, lambda r: num(r["cost_2t"]), lambda r: num(r["error"]))
+    front_line(ax, sel)
+    ax.set_xscale("log"), ax.set_yscale("log")
+    ax.set_xlabel("cost [wall s per simulated s, 2 threads]"), ax.set_ylabel("RMS (Z - Z_exp), Koshizuka & Oka")
+    ax.set_title("dam break: front error against cost")
+    ax.grid(True, which="both", alpha=0.25)
+    # (f) anchor: the reference library's dam break
+    ax = axes[1, 2]
+    if anchor:
+        for r in anchor:
+            c, e = num(r["cost_2t"]), num(r["avg_density_error"])
+            if finite(c) and finite(e):
+                ours = r["code"] == "minnaert"
+                ax.scatter(c, 100 * e, s=60, marker="o" if ours else "*", color="#d62728" if ours else "black",
+                           label=f"{r['code']} ({fmt(r['particles'], 6)} particles)")
+        ax.legend(fontsize=7)
+        ax.set_xscale("log")
+    ax.set_xlabel("cost [wall s per simulated s, 2 threads]"), ax.set_ylabel("average density error [%]")
+    ax.set_title("reference library's dam break (anchor)")
+    ax.grid(True, which="both", alpha=0.25)
+    handles = [plt.Line2D([], [], marker="o", ls="", color=c, label=s) for s, c in SOLVER_COLOURS.items()
+               if any(r["solver"] == s for r in runs)]
+    handles += [plt.Line2D([], [], marker=m, ls="", color="grey", label=f"dt factor {f}") for f, m in markers.items()]
+    handles += [plt.Line2D([], [], marker="o", ls="", mfc="none", mec="black", label="default (dfsph, factor 1)"),
+                plt.Line2D([], [], ls="--", color="black", label="Pareto front")]
+    fig.legend(handles=handles, loc="lower center", ncol=len(handles), frameon=False)
+    fig.suptitle("Validation against published references")
+    fig.tight_layout(rect=(0, 0.04, 1, 0.97))
+    save(fig, out_dir, "validation")
+
+
 # ---------------------------------------------------------------- page tables
 
 def fmt(v, digits=3):
@@ -326,6 +456,54 @@ def page_tables(d):
                              fmt(r["surface_ms_per_frame"]), fmt(r["bubble_count"]),
                              fmt(1e3 * num(r["mean_bubble_radius"])), fmt(r["subgrid_spawned"])]
                             for r in d["knobs"]])
+    if d.get("validation"):
+        v = d["validation"]
+
+        def runs_of(case):
+            out = {}
+            for r in v:
+                if r["case"] == case:
+                    out.setdefault((r["solver"], r["spacing"], r["dt_factor"]), {})[r["metric"]] = r
+            return out
+
+        def base(k, m):
+            r = next(iter(m.values()))
+            return [k[0], fmt(k[1]), fmt(k[2]), fmt(r["particles"], 6)]
+
+        def tail(m):
+            r = next(iter(m.values()))
+            verdict = r["verdict"] if r["verdict"] == "stable" else r["reason"].replace("|", "/")
+            return [fmt(r["cost_2t"]), fmt(r["divergence_iterations"]) + " + " + fmt(r["solver_iterations"]),
+                    verdict, "**default**" if r["is_default"] == "1" else ""]
+
+        h = runs_of("hydrostatic")
+        t["validation_hydrostatic"] = table(
+            ["solver", "spacing [m]", "dt factor", "particles", "pressure error", "density error", "cost 2 thr",
+             "iterations a step (div + density)", "verdict", ""],
+            [base(k, m) + [fmt(m.get("pressure_error", {}).get("error")), fmt(m.get("density_error", {}).get("error"))]
+             + tail(m) for k, m in h.items()])
+        b = runs_of("dambreak")
+        t["validation_dambreak"] = table(
+            ["solver", "spacing [m]", "dt factor", "particles", "front RMS vs K&O [a]", "outside scatter [a]",
+             "bias [a]", "density error", "cost 2 thr", "iterations a step (div + density)", "verdict", ""],
+            [base(k, m) + [fmt(m.get(x, {}).get("error")) for x in
+                           ("front_rms_vs_ko", "front_outside_scatter", "front_bias_vs_ko", "density_error")]
+             + tail(m) for k, m in b.items()])
+    if d.get("validation_order"):
+        t["validation_order"] = table(["case", "metric", "solver", "dt factor", "order", "points", "spacings [m]"],
+                                      [[r["case"], r["metric"].replace("_", " "), r["solver"], fmt(r["dt_factor"]),
+                                        fmt(r["order"]), fmt(r["points"]),
+                                        f"{fmt(r['spacing_min'])} to {fmt(r['spacing_max'])}"]
+                                       for r in d["validation_order"]])
+    if d.get("validation_anchor"):
+        t["validation_anchor"] = table(["code", "case", "particles", "cost 2 thr", "average density error [%]",
+                                        "source"],
+                                       [[r["code"], r["case"], fmt(r["particles"], 6), fmt(r["cost_2t"]),
+                                         fmt(100 * num(r["avg_density_error"])), r["source"]]
+                                        for r in d["validation_anchor"]])
+    if "machine" in t and d.get("machine") and any(r["key"] == "parts" and r["value"] == "validation"
+                                                   for r in d["machine"]):
+        t["validation_machine"] = t.pop("machine")
     return t
 
 
@@ -351,7 +529,9 @@ def main():
     args = ap.parse_args()
     global WRITE_SVG
     WRITE_SVG = args.svg
-    names = ["machine", "sweep", "sweep_runs", "stability", "scaling", "sound_oscillator", "sound_radius", "knobs"]
+    names = ["machine", "sweep", "sweep_runs", "stability", "scaling", "sound_oscillator", "sound_radius", "knobs",
+             "validation", "validation_profile", "validation_front", "validation_reference", "validation_order",
+             "validation_anchor"]
     d = {n: read(os.path.join(args.csv_dir, n + ".csv")) for n in names}
     if not any(d.values()):
         print(f"make_charts: no bench_sweep CSV in {args.csv_dir}", file=sys.stderr)
@@ -366,6 +546,9 @@ def main():
         chart_sound(d["sound_oscillator"], d["sound_radius"], args.chart_dir)
     if d["knobs"]:
         chart_knobs(d["knobs"], args.chart_dir)
+    if d["validation"]:
+        chart_validation(d["validation"], d["validation_profile"], d["validation_front"], d["validation_reference"],
+                         d["validation_order"], d["validation_anchor"], args.chart_dir)
     if args.page:
         update_page(args.page, page_tables(d))
     return 0

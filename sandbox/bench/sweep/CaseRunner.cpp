@@ -108,6 +108,13 @@ public:
         }
         return bins && H > 0 ? sum / (double(bins) * rho0 * g * H) : NAN;
     }
+    // (mean depth, mean pressure) per bin.
+    std::vector<std::pair<double, double>> profile() const {
+        std::vector<std::pair<double, double>> out;
+        for (std::size_t b = 0; b < p_.size(); ++b)
+            if (n_[b]) out.push_back({d_[b] / double(n_[b]), p_[b] / double(n_[b])});
+        return out;
+    }
 
 private:
     std::vector<double> p_, d_;
@@ -123,11 +130,12 @@ bool isNonFiniteMessage(const std::string& m) {
 
 }  // namespace
 
-CaseResult runCase(const CaseSpec& spec) {
+CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep) {
     CaseResult R;
     R.spec = spec;
     const nlohmann::json scene = sceneJson(spec);
-    ConfigReader reader = ConfigReader::fromString(scene.dump(), "bench_sweep:" + spec.scene);
+    ConfigReader reader =
+        ConfigReader::fromString(scene.dump(), spec.sceneFile.empty() ? "bench_sweep:" + spec.scene : spec.sceneFile);
     sph::SceneConfig config = sph::readSphConfig(reader);
     sph::twophase::AirConfig air = sph::twophase::readAirConfig(reader);
     // The time-step factor multiplies the step the adaptive controller chooses
@@ -180,6 +188,8 @@ CaseResult runCase(const CaseSpec& spec) {
     double stepSeconds = 0;
     HydroAverage hydro;
     double particleSteps = 0;
+    double observerSeconds = 0;  // measurement outside the cost
+    const bool hydrostatic = spec.scene == "tank" || spec.hydrostatic;
     try {
         twoPhase.initialize(*jobs);
         R.energyStart = kineticEnergy(sim) + potentialEnergy(sim);
@@ -198,6 +208,9 @@ CaseResult runCase(const CaseSpec& spec) {
                 twoPhase.afterStep(*jobs, dt);
                 stepSeconds += secondsSince(s0);
                 particleSteps += double(n);
+                const Clock::time_point o0 = Clock::now();
+                if (onStep) onStep(sim);
+                observerSeconds += secondsSince(o0);
                 const sph::Diagnostics& d = sim.diagnostics();
                 StepSample sample;
                 sample.step = d.step;
@@ -210,7 +223,11 @@ CaseResult runCase(const CaseSpec& spec) {
                 sample.maxSpeed = st.maxSpeed;
                 sample.lost = d.lost;
                 classifier.observe(sample);
-                if (spec.scene == "tank" && sim.time() >= 0.5 * spec.duration) hydro.add(sim);
+                if (hydrostatic && sim.time() >= 0.5 * spec.duration) {
+                    const Clock::time_point h0 = Clock::now();
+                    hydro.add(sim);
+                    observerSeconds += secondsSince(h0);
+                }
                 densitySum += d.avgDensityError;
                 ++densitySteps;
                 R.maxDensityError = std::max(R.maxDensityError, double(d.maxDensityError));
@@ -253,7 +270,7 @@ CaseResult runCase(const CaseSpec& spec) {
             }
 #endif
         }
-        R.wallSeconds = secondsSince(wall0);
+        R.wallSeconds = secondsSince(wall0) - observerSeconds;
     } catch (const sph::SimulationError& e) {
         classifier.observeError(e.what(), isNonFiniteMessage(e.what()));
     }
@@ -280,13 +297,19 @@ CaseResult runCase(const CaseSpec& spec) {
     R.costPerSimSecond = R.simulatedSeconds > 0 ? R.wallSeconds / R.simulatedSeconds : NAN;
     R.usPerParticleStep = particleSteps > 0 ? 1e6 * stepSeconds / particleSteps : NAN;
     R.meanDt = R.steps ? R.simulatedSeconds / double(R.steps) : NAN;
+    if (R.steps) {
+        R.meanSolverIterations = double(sim.diagnostics().solverIterationsTotal) / double(R.steps);
+        R.meanDivergenceIterations = double(sim.diagnostics().divergenceIterationsTotal) / double(R.steps);
+    }
     R.avgDensityError = densitySteps ? densitySum / double(densitySteps) : NAN;
     if (R.verdict == Verdict::Stable) {
         R.energyEnd = kineticEnergy(sim) + potentialEnergy(sim);
         const EnergyBudget b = sceneBudget(spec);
         R.energyDrift = (R.energyEnd - R.energyStart) / (b.mass * b.gravity * fluidHeight(spec));
-        if (spec.scene == "tank")
+        if (hydrostatic) {
             R.hydroError = hydro.error(sim.config().phases[sph::kLiquid].restDensity, length(sim.config().gravity));
+            R.hydroProfile = hydro.profile();
+        }
 #if MN_SWEEP_HAVE_BUBBLES
         if (spec.scene == "bubble" || spec.scene == "drop") {
             auto c = makeClusterer();

@@ -6,13 +6,19 @@
 //   and SurfaceExtractor, as the sandbox would run them.
 // Every step's diagnostics go to a StabilityClassifier; a SimulationError stops
 // the run with verdict nan (non-finite) or stalled (too many substeps).
-// Cost = wall time of stepping and per-frame systems / simulated time.
+// Cost = wall time of stepping and per-frame systems / simulated time (an
+// observer's time excluded).
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "Scenes.h"
 #include "StabilityClassifier.h"
+
+namespace mn::sph {
+class Simulation;
+}
 
 namespace mn::bench {
 
@@ -27,10 +33,13 @@ struct CaseResult {
     double costPerSimSecond = 0;    // wallSeconds / simulatedSeconds
     double usPerParticleStep = 0;   // SPH stepping only [us]
     double meanDt = 0;              // [s]
+    double meanSolverIterations = 0;      // DFSPH: constant-density (or the solver's only) iterations a step
+    double meanDivergenceIterations = 0;  // DFSPH: divergence iterations a step
     // accuracy
     double avgDensityError = 0;     // mean over steps of the mean liquid density error (fraction)
     double maxDensityError = 0;     // max over steps
     double hydroError = NAN;        // tank: |<p> - rho0 g d| / (rho0 g H) by depth, time-averaged over the second half
+    std::vector<std::pair<double, double>> hydroProfile;  // tank: (mean depth [m], mean pressure [Pa]) per bin
     double energyStart = 0, energyEnd = 0;  // mechanical energy (kinetic + potential above the floor) [J]
     double energyDrift = 0;         // (E_end - E_start) / (M g H_fluid), H_fluid the initial liquid height: signed
     double frontX = NAN;            // dambreak: largest x of liquid at the end [m]
@@ -44,6 +53,10 @@ struct CaseResult {
     std::size_t surfaceTriangles = 0;     // last frame
 };
 
-CaseResult runCase(const CaseSpec& spec);
+// Called after every step with the stepped simulation (a case's own measurement,
+// e.g. a dam break's front against time); outside the timed region.
+using StepObserver = std::function<void(const sph::Simulation&)>;
+
+CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep = {});
 
 }  // namespace mn::bench

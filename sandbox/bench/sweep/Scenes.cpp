@@ -1,7 +1,10 @@
 #include "Scenes.h"
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 
 namespace mn::bench {
@@ -21,6 +24,39 @@ struct Geometry {
     double airY = 0, airR = 0;          // air ball (bubble)
     double dropY = 0, dropR = 0, dropV = 0;  // drop
 };
+
+json readSceneFile(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error("bench_sweep: cannot read scene file '" + path + "'");
+    std::stringstream text;
+    text << in.rdbuf();
+    try {
+        return json::parse(text.str());
+    } catch (const json::exception& e) {
+        throw std::runtime_error("bench_sweep: scene file '" + path + "' is not valid JSON: " + e.what());
+    }
+}
+
+// A scene file's container and the bounding box of its box fluid blocks.
+Geometry fileGeometry(const json& scene, const std::string& path) {
+    const json& c = scene.value("container", json::object());
+    if (!c.contains("size") || !c["size"].is_array() || c["size"].size() != 3)
+        throw std::runtime_error("bench_sweep: scene file '" + path + "' has no container.size [x, y, z]");
+    Geometry g{c["size"][0].get<double>(), c["size"][1].get<double>(), c["size"][2].get<double>(),
+               INFINITY, -INFINITY, -INFINITY, INFINITY, -INFINITY};
+    for (const json& b : scene.value("fluid", json::array())) {
+        if (b.value("shape", std::string("box")) != "box") continue;
+        g.bx0 = std::min(g.bx0, b["min"][0].get<double>());
+        g.bx1 = std::max(g.bx1, b["max"][0].get<double>());
+        g.by1 = std::max(g.by1, b["max"][1].get<double>());
+        g.bz0 = std::min(g.bz0, b["min"][2].get<double>());
+        g.bz1 = std::max(g.bz1, b["max"][2].get<double>());
+    }
+    if (!(g.bx1 > g.bx0)) throw std::runtime_error("bench_sweep: scene file '" + path + "' has no box fluid block");
+    return g;
+}
+
+Geometry geometry(const CaseSpec& s);
 
 Geometry geometry(const std::string& scene) {
     if (scene == "tank") return {0.10, 0.15, 0.10, -0.05, 0.05, 0.10, -0.05, 0.05};
@@ -43,6 +79,15 @@ Geometry geometry(const std::string& scene) {
     throw std::invalid_argument("bench_sweep: unknown scene '" + scene + "' (valid: " + valid + ")");
 }
 
+Geometry geometry(const CaseSpec& s) {
+    return s.sceneFile.empty() ? geometry(s.scene) : fileGeometry(readSceneFile(s.sceneFile), s.sceneFile);
+}
+
+double liquidDensity(const CaseSpec& s) {
+    if (s.sceneFile.empty()) return kLiquidRestDensity;
+    return readSceneFile(s.sceneFile).value("liquid", json::object()).value("restDensity", kLiquidRestDensity);
+}
+
 double airDensity(const CaseSpec& s) {
     return s.densityRatio > 0 ? kLiquidRestDensity / s.densityRatio : kAirRestDensity;
 }
@@ -50,9 +95,21 @@ double airDensity(const CaseSpec& s) {
 }  // namespace
 
 json sceneJson(const CaseSpec& s) {
-    const Geometry g = geometry(s.scene);
     if (!(s.spacing > 0) || !(s.duration > 0) || !(s.dtFactor > 0))
         throw std::invalid_argument("bench_sweep: spacing, duration and dtFactor must be positive");
+    if (!s.sceneFile.empty()) {
+        json scene = readSceneFile(s.sceneFile);
+        fileGeometry(scene, s.sceneFile);  // checks the container and blocks
+        scene["spacing"] = s.spacing;
+        if (!scene.contains("solver") || !scene["solver"].is_object()) scene["solver"] = json::object();
+        // Keys that only one method reads would be a scene error for another.
+        if (scene["solver"].value("method", std::string("dfsph")) != s.solver) scene["solver"] = json::object();
+        scene["solver"]["method"] = s.solver;
+        if (s.fixedStep > 0)
+            scene["timeStep"] = {{"mode", "fixed"}, {"dt", s.fixedStep}, {"trustFixed", true}, {"max", 1.0}};
+        return scene;
+    }
+    const Geometry g = geometry(s.scene);
     json scene;
     scene["spacing"] = s.spacing;
     scene["solver"] = {{"method", s.solver}};
@@ -77,11 +134,11 @@ json sceneJson(const CaseSpec& s) {
 }
 
 EnergyBudget sceneBudget(const CaseSpec& s) {
-    const Geometry g = geometry(s.scene);
+    const Geometry g = geometry(s);
     EnergyBudget b;
     const double liquidVolume = (g.bx1 - g.bx0) * g.by1 * (g.bz1 - g.bz0);
     const double dropVolume = 4.0 / 3.0 * std::numbers::pi * g.dropR * g.dropR * g.dropR;
-    b.mass = kLiquidRestDensity * (liquidVolume + dropVolume);
+    b.mass = liquidDensity(s) * (liquidVolume + dropVolume);
     b.gravity = 9.81;
     b.height = g.sy;
     b.initialKinetic = 0.5 * kLiquidRestDensity * dropVolume * g.dropV * g.dropV;
@@ -89,11 +146,11 @@ EnergyBudget sceneBudget(const CaseSpec& s) {
     return b;
 }
 
-double fluidHeight(const CaseSpec& spec) { return geometry(spec.scene).by1; }
+double fluidHeight(const CaseSpec& spec) { return geometry(spec).by1; }
 double liquidVolume(const CaseSpec& spec) {
-    const Geometry g = geometry(spec.scene);
+    const Geometry g = geometry(spec);
     return (g.bx1 - g.bx0) * g.by1 * (g.bz1 - g.bz0);
 }
-double containerLength(const CaseSpec& spec) { return geometry(spec.scene).sx; }
+double containerLength(const CaseSpec& spec) { return geometry(spec).sx; }
 
 }  // namespace mn::bench

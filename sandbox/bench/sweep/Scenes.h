@@ -12,6 +12,10 @@
 //   drop      a 1.2 cm drop falling at 1.5 m/s from 9 cm into a 0.12 x 0.12 x 0.12 m
 //             pool filled 5 cm deep, entraining air; error = bubble count and radius
 //             against a finer run
+// A case may instead name a scene file (CaseSpec::sceneFile, the validation cases
+// of scenes/validation/): the file is read as it stands, with its spacing and
+// solver method replaced by the spec's; its energy budget, liquid height and
+// length come from its container and box fluid blocks.
 // SI units. The time-step factor multiplies the step the adaptive controller
 // chooses (CaseRunner): 1 is the modules' default.
 #include <string>
@@ -24,7 +28,9 @@
 namespace mn::bench {
 
 struct CaseSpec {
-    std::string scene = "tank";   // tank | dambreak | bubble | drop
+    std::string scene = "tank";   // tank | dambreak | bubble | drop, or a label when sceneFile is set
+    std::string sceneFile;        // a scene JSON file to run instead of the built-in case
+    bool hydrostatic = false;     // measure the hydrostatic pressure error (always for "tank")
     std::string solver = "dfsph"; // a name of mn::sph::pressureSolverNames()
     double spacing = 0.01;        // particle spacing [m]
     double dtFactor = 1.0;        // multiplies the adaptive time step
@@ -41,7 +47,8 @@ struct CaseSpec {
 };
 
 const std::vector<std::string>& sceneNames();
-// Throws std::invalid_argument for an unknown scene name.
+// Throws std::invalid_argument for an unknown scene name, std::runtime_error naming
+// the file when a scene file cannot be read or parsed.
 nlohmann::json sceneJson(const CaseSpec& spec);
 // Energy the scene can release (for the stability classifier).
 EnergyBudget sceneBudget(const CaseSpec& spec);

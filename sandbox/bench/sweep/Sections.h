@@ -9,6 +9,13 @@
 //              bubble radius rules against known spheres -> sound_radius.csv
 //   knobs      the same scene with and without air, bubbles, sub-grid bubbles,
 //              surface, coarser spacing -> knobs.csv
+//   validation the scene files of scenes/validation/ against published references
+//              (ValidationSection.cpp) -> validation.csv (one row per run and metric,
+//              Pareto front marked), validation_profile.csv (the tank's pressure
+//              against depth), validation_front.csv (dam-break front against
+//              time), validation_reference.csv (the experiments' points),
+//              validation_order.csv (convergence order in the spacing),
+//              validation_anchor.csv (the reference library's dam break beside ours)
 #include <functional>
 #include <string>
 #include <vector>
@@ -23,6 +30,7 @@ struct SweepOptions {
     std::vector<std::string> scenes;    // sweep: empty = all standard cases
     std::vector<std::string> solvers;   // empty = every registered pressure solver
     bool oneThread = true;              // also time every sweep run on 1 thread
+    std::string sceneDir = "scenes";    // validation: where scenes/validation/ is
     std::function<void(const std::string&)> log;  // progress lines (may be empty)
 };
 
@@ -37,6 +45,11 @@ CsvTable runScaling(const SweepOptions& options);
 CsvTable runOscillatorAccuracy(const SweepOptions& options);
 CsvTable runRadiusAccuracy(const SweepOptions& options);
 CsvTable runKnobs(const SweepOptions& options);
+
+struct ValidationTables {
+    CsvTable runs{{"x"}}, profile{{"x"}}, front{{"x"}}, reference{{"x"}}, order{{"x"}}, anchor{{"x"}};
+};
+ValidationTables runValidation(const SweepOptions& options);
 
 // Default settings marked on the charts.
 inline constexpr const char* kDefaultSolver = "dfsph";

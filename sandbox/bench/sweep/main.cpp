@@ -1,7 +1,9 @@
 // bench_sweep: speed against accuracy for the Minnaert modules (docs/BENCHMARKS.md).
-//   bench_sweep [--out DIR] [--quick] [--only sweep,stability,scaling,sound,knobs]
+//   bench_sweep [--out DIR] [--quick] [--only sweep,stability,scaling,sound,knobs,validation]
 //               [--max-particles N] [--scenes tank,dambreak,...] [--solvers dfsph,...]
+//               [--scene-dir scenes]
 // Writes DIR/{sweep_runs,sweep,stability,scaling,sound_oscillator,sound_radius,knobs}.csv
+// and DIR/validation*.csv
 // (default DIR out/bench; --csv PATH sets the main sweep table's path).
 #include <chrono>
 #include <ctime>
@@ -61,15 +63,17 @@ int main(int argc, char** argv) {
     app.add_option("--out", out, "directory for the CSV files");
     app.add_option("--csv", csv, "path of the main sweep table (default DIR/sweep.csv)");
     app.add_flag("--quick", options.quick, "tiny configuration (seconds; used by the tests)");
-    app.add_option("--only", only, "comma-separated parts: sweep,stability,scaling,sound,knobs");
+    app.add_option("--only", only, "comma-separated parts: sweep,stability,scaling,sound,knobs,validation");
+    app.add_option("--scene-dir", options.sceneDir, "validation: the scenes folder (default scenes)");
     app.add_option("--max-particles", options.maxParticles,
                    "scaling: largest particle count (10000..1000000; default 1000000)")
         ->check(CLI::Range(std::size_t(10000), std::size_t(1000000)));
-    app.add_option("--scenes", scenes, "sweep: comma-separated cases (tank,dambreak,bubble,drop)");
+    app.add_option("--scenes", scenes, "sweep: comma-separated cases (tank,dambreak,bubble,drop); validation: hydrostatic,dambreak,anchor");
     app.add_option("--solvers", solvers, "comma-separated pressure solvers (default: all)");
     app.add_flag("--no-one-thread", noOneThread, "sweep: skip the 1-thread timing runs");
     app.add_option("--case", oneCase,
-                   "run one case and print its result: scene:solver:spacing:dtFactor[:threads[:duration[:densityRatio]]]");
+                   "run one case and print its result: scene:solver:spacing:dtFactor[:threads[:duration[:densityRatio]]]"
+                   " (scene: a built-in case or a scene file, e.g. scenes/validation/hydrostatic_tank.json)");
     CLI11_PARSE(app, argc, argv);
     if (!oneCase.empty()) {
         std::vector<std::string> f;
@@ -85,11 +89,16 @@ int main(int argc, char** argv) {
             if (f.size() > 4) spec.threads = unsigned(std::stoul(f[4]));
             if (f.size() > 5) spec.duration = std::stod(f[5]);
             if (f.size() > 6) spec.densityRatio = std::stod(f[6]);
+            if (spec.scene.size() > 5 && spec.scene.ends_with(".json")) {  // a scene file
+                spec.sceneFile = spec.scene;
+                spec.hydrostatic = true;
+            }
             spec.bubbles = spec.scene == "bubble" || spec.scene == "drop";
             const mn::bench::CaseResult r = mn::bench::runCase(spec);
             std::cout << "particles " << r.particles << " (air " << r.air << "), steps " << r.steps << ", mean dt "
                       << r.meanDt << " s, simulated " << r.simulatedSeconds << " s, cost " << r.costPerSimSecond
-                      << " s/s, " << r.usPerParticleStep << " us/particle-step\n"
+                      << " s/s, " << r.usPerParticleStep << " us/particle-step, iterations a step "
+                      << r.meanDivergenceIterations << " divergence + " << r.meanSolverIterations << "\n"
                       << "verdict: " << r.reason << "\n"
                       << "density error avg " << r.avgDensityError << " max " << r.maxDensityError
                       << ", hydrostatic error " << r.hydroError << ", energy " << r.energyStart << " -> " << r.energyEnd << " J (drift " << r.energyDrift << ")" << ", front "
@@ -106,10 +115,11 @@ int main(int argc, char** argv) {
     options.solvers = splitList(solvers);
     options.log = [](const std::string& s) { std::cout << s << std::endl; };
     const std::vector<std::string> parts = splitList(only);
-    const std::set<std::string> known{"sweep", "stability", "scaling", "sound", "knobs"};
+    const std::set<std::string> known{"sweep", "stability", "scaling", "sound", "knobs", "validation"};
     for (const auto& p : parts)
         if (!known.count(p)) {
-            std::cerr << "bench_sweep: unknown part '" << p << "' in --only (valid: sweep,stability,scaling,sound,knobs)\n";
+            std::cerr << "bench_sweep: unknown part '" << p
+                      << "' in --only (valid: sweep,stability,scaling,sound,knobs,validation)\n";
             return 2;
         }
     auto wants = [&](const char* p) { return std::find(parts.begin(), parts.end(), p) != parts.end(); };
@@ -137,6 +147,16 @@ int main(int argc, char** argv) {
         if (wants("knobs")) {
             std::cout << "knobs" << std::endl;
             mn::bench::runKnobs(options).write(out + "/knobs.csv");
+        }
+        if (wants("validation")) {
+            std::cout << "validation" << std::endl;
+            const mn::bench::ValidationTables v = mn::bench::runValidation(options);
+            v.runs.write(out + "/validation.csv");
+            v.profile.write(out + "/validation_profile.csv");
+            v.front.write(out + "/validation_front.csv");
+            v.reference.write(out + "/validation_reference.csv");
+            v.order.write(out + "/validation_order.csv");
+            if (!v.anchor.rows().empty()) v.anchor.write(out + "/validation_anchor.csv");
         }
     } catch (const std::exception& e) {
         std::cerr << "bench_sweep: " << e.what() << "\n";

@@ -1,0 +1,145 @@
+// bench_sweep's validation section in its --quick form: each case against its
+// published reference with an error bound (docs/BENCHMARKS.md, "Validation").
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <unistd.h>
+
+#include "CaseRunner.h"
+#include "Csv.h"
+#include "Sections.h"
+
+using namespace mn::bench;
+namespace fs = std::filesystem;
+
+namespace {
+
+// validation.csv's rows as (case, metric, solver, spacing, dt factor) -> row.
+struct Runs {
+    CsvData data;
+    std::size_t col(const std::string& name) const {
+        for (std::size_t i = 0; i < data.header.size(); ++i)
+            if (data.header[i] == name) return i;
+        FAIL("missing column " << name);
+        return 0;
+    }
+    // The error of one run's metric; NaN when the run is not there.
+    double error(const std::string& kase, const std::string& metric, const std::string& solver, double spacing,
+                 double factor) const {
+        for (const auto& r : data.rows)
+            if (r[col("case")] == kase && r[col("metric")] == metric && r[col("solver")] == solver &&
+                std::abs(std::stod(r[col("spacing")]) - spacing) < 1e-6 * spacing &&
+                std::stod(r[col("dt_factor")]) == factor)
+                return std::stod(r[col("error")]);
+        return NAN;
+    }
+};
+
+const ValidationTables& quickTables() {
+    static const ValidationTables t = [] {
+        SweepOptions o;
+        o.quick = true;
+        o.sceneDir = std::string(MN_SOURCE_DIR) + "/scenes";
+        return runValidation(o);
+    }();
+    return t;
+}
+
+Runs quickRuns() { return Runs{parseCsv(quickTables().runs.toString())}; }
+
+}  // namespace
+
+TEST_CASE("validation: the hydrostatic tank's pressure is rho g d within 5 % and converges with the spacing") {
+    const Runs r = quickRuns();
+    // DFSPH at the default step: 5 and 8 layers deep, time-averaged over 0.1 s.
+    const double coarse = r.error("hydrostatic", "pressure_error", "dfsph", 0.02, 1);
+    const double fine = r.error("hydrostatic", "pressure_error", "dfsph", 0.0125, 1);
+    INFO("pressure error at s = 20 mm: " << coarse << ", at 12.5 mm: " << fine);
+    REQUIRE(std::isfinite(coarse));
+    REQUIRE(std::isfinite(fine));
+    CHECK(coarse < 0.08);
+    CHECK(fine < 0.05);
+    CHECK(fine < coarse);
+    // The density stays within the solver's tolerance (0.1 %).
+    const double rho = r.error("hydrostatic", "density_error", "dfsph", 0.0125, 1);
+    CHECK(rho < 1e-3);
+    // WCSPH holds its density to its weak compressibility (c = 10 sqrt(2 g H): about 1 %).
+    CHECK(r.error("hydrostatic", "density_error", "wcsph", 0.0125, 1) < 0.01);
+    // The tank's profile is written for the chart, depth increasing.
+    const CsvData p = parseCsv(quickTables().profile.toString());
+    CHECK(p.rows.size() >= 8);
+}
+
+TEST_CASE("validation: the dam break's surge front against Koshizuka & Oka's experiment") {
+    const Runs r = quickRuns();
+    // 1000 particles (10 across the column), T up to 3.1.
+    const double w = r.error("dambreak", "front_rms_vs_ko", "wcsph", 0.0146, 1);
+    const double d = r.error("dambreak", "front_rms_vs_ko", "dfsph", 0.0146, 1);
+    INFO("front RMS [a]: wcsph " << w << ", dfsph " << d);
+    REQUIRE(std::isfinite(w));
+    REQUIRE(std::isfinite(d));
+    CHECK(w < 0.2);
+    CHECK(d < 0.5);
+    CHECK(r.error("dambreak", "density_error", "dfsph", 0.0146, 1) < 2e-3);
+    // The experiments' points are written with the runs: Koshizuka & Oka's nine
+    // and Martin & Moyce's two series, every front starting at Z = 1.
+    const CsvData ref = parseCsv(quickTables().reference.toString());
+    std::map<std::string, int> n;
+    for (const auto& row : ref.rows) ++n[row[0]];
+    CHECK(n["koshizuka_oka_1996"] == 9);
+    CHECK(n.size() == 3);
+    const CsvData f = parseCsv(quickTables().front.toString());
+    REQUIRE(!f.rows.empty());
+    CHECK(std::abs(std::stod(f.rows[0][5]) - 1.0) < 1e-9);
+}
+
+TEST_CASE("validation: a missing or broken scene file is a clear error") {
+    CaseSpec spec;
+    spec.sceneFile = "/nonexistent/validation/tank.json";
+    spec.duration = 0.01;
+    CHECK_THROWS_WITH_AS(runCase(spec), doctest::Contains("/nonexistent/validation/tank.json"), std::runtime_error);
+    const fs::path bad = fs::temp_directory_path() / ("mn_bench_bad_" + std::to_string(::getpid()) + ".json");
+    std::ofstream(bad) << "{\"container\": {\"size\": [1, 1]}}";
+    spec.sceneFile = bad.string();
+    CHECK_THROWS_WITH_AS(runCase(spec), doctest::Contains("container.size"), std::runtime_error);
+    fs::remove(bad);
+}
+
+TEST_CASE("validation: the chart script draws the validation chart and fills the page's blocks") {
+    const std::string py = "/usr/bin/python3";
+    if (!fs::exists(py) || std::system((py + " -c 'import matplotlib' 2>/dev/null").c_str()) != 0) {
+        MESSAGE("no /usr/bin/python3 with matplotlib: chart not checked");
+        return;
+    }
+    const fs::path dir = fs::temp_directory_path() / ("mn_bench_validation_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    const ValidationTables& t = quickTables();
+    t.runs.write((dir / "validation.csv").string());
+    t.profile.write((dir / "validation_profile.csv").string());
+    t.front.write((dir / "validation_front.csv").string());
+    t.reference.write((dir / "validation_reference.csv").string());
+    t.order.write((dir / "validation_order.csv").string());
+    {
+        std::ofstream page(dir / "page.md");
+        page << "<!-- BEGIN validation_hydrostatic -->\n<!-- END validation_hydrostatic -->\n"
+                "<!-- BEGIN validation_dambreak -->\n<!-- END validation_dambreak -->\n";
+    }
+    const std::string cmd = py + " " + std::string(MN_SOURCE_DIR) + "/docs/charts/make_charts.py " + dir.string() + " " +
+                            (dir / "charts").string() + " --page " + (dir / "page.md").string() + " > " +
+                            (dir / "charts.log").string() + " 2>&1";
+    REQUIRE_MESSAGE(std::system(cmd.c_str()) == 0, "chart script failed; see " << (dir / "charts.log").string());
+    const fs::path png = dir / "charts" / "validation.png";
+    REQUIRE(fs::exists(png));
+    CHECK(fs::file_size(png) > 1000);
+    std::ifstream f(dir / "page.md");
+    const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    CHECK(text.find("| dfsph | 0.0146 | 1 | 1000 |") != std::string::npos);
+    CHECK(text.find("**default**") != std::string::npos);
+    fs::remove_all(dir);
+}
