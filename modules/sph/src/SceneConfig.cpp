@@ -13,6 +13,7 @@ TimeStepConfig readTimeStep(ConfigReader r) {
     // At least 0.01 (1/40 of the defaults): below it no frame ends in reasonable time.
     t.cfl = float(r.number("cfl", t.cfl, {.min = 0.01, .max = 1}));
     t.forceFactor = float(r.number("forceFactor", t.forceFactor, {.min = 0.01, .max = 1}));
+    t.gravityFactor = float(r.number("gravityFactor", t.gravityFactor, {.min = 0, .max = 10}));
     t.viscosityFactor = float(r.number("viscosityFactor", t.viscosityFactor, {.min = 0.01, .max = 1}));
     t.minStep = float(r.number("min", t.minStep, {.min = 1e-9, .max = 1}));
     t.maxStep = float(r.number("max", t.maxStep, {.min = 1e-9, .max = 1}));

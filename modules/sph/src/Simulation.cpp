@@ -156,6 +156,8 @@ float Simulation::nextTimeStep(JobSystem& jobs, float maxDt) {
     };
     if (vmax > 0) limit(T.cfl * s / vmax, "cfl");                      // CFL on the particle spacing
     if (amax > 0) limit(T.forceFactor * std::sqrt(h / amax), "force");  // Monaghan 1992
+    if (T.gravityFactor > 0 && length(config_.gravity) > 0)
+        limit(T.gravityFactor * std::sqrt(s / length(config_.gravity)), "gravity");  // TimeStep.h
     for (std::size_t p = 0; p < kPhaseCount; ++p) {
         const PhaseParams& ph = config_.phases.phase[p];
         if (ph.viscosity > 0 && (p == kLiquid || diag_.phaseCount[p] > 0))

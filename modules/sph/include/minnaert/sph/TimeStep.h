@@ -2,6 +2,7 @@
 // Adaptive time step: the smallest of
 //   CFL         dt <= cfl * h / v_max                      (fastest particle)
 //   force       dt <= forceFactor * sqrt(h / a_max)        (Monaghan 1992)
+//   gravity     dt <= gravityFactor * sqrt(spacing / |g|)  (the pressure solve's settling, measured)
 //   viscosity   dt <= viscosityFactor * h^2 rho0 / mu      (explicit diffusion)
 //   solver      e.g. WCSPH acoustic CFL dt <= cfl * h / (c + v_max)
 //   forces      Force::maxTimeStep
@@ -16,6 +17,11 @@ struct TimeStepConfig {
     bool adaptive = true;
     float cfl = 0.4f;
     float forceFactor = 0.25f;
+    // Gravity moves a particle g dt^2 in a step, which the pressure solve must take out of
+    // a column of fluid; past about 0.15 sqrt(s / g) DFSPH's relaxed Jacobi stops settling
+    // a deep resting tank (5 mm spacing at 4.1 ms: 33 + 22 updates a step and 10 % peak
+    // density error; 2.4 ms: 4 + 2 and 0.2 %). 0: off.
+    float gravityFactor = 0.15f;
     float viscosityFactor = 0.125f;
     float minStep = 1.0e-6f;   // [s]
     float maxStep = 5.0e-3f;   // [s]
