@@ -1,9 +1,10 @@
 # Renderer (OpenGL 3.3 core through libepoxy, contexts from SDL2) and headless
-# capture (SDL offscreen driver + FBO + stb_image_write).
+# capture (SDL offscreen driver + FBO; PNG written by libpng, read by stb_image).
 find_package(SDL2 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MN_EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(MN_STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(MN_PNG REQUIRED IMPORTED_TARGET libpng)
 
 # Shaders are loaded from files at run time (so they can be edited and
 # reloaded); a copy is embedded in the library as the last fallback, so a
@@ -32,7 +33,7 @@ mn_add_module(render
     src/ShaderLibrary.cpp
     src/ShaderProgram.cpp
     ${MN_EMBEDDED_SHADERS}
-  PRIVATE_LIBS SDL2::SDL2 PkgConfig::MN_EPOXY PkgConfig::MN_STB)
+  PRIVATE_LIBS SDL2::SDL2 PkgConfig::MN_EPOXY PkgConfig::MN_STB PkgConfig::MN_PNG)
 target_compile_definitions(minnaert_render PRIVATE
   MN_SHADER_SOURCE_DIR="${MN_SHADER_DIR}"
   MN_SHADER_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/share/minnaert/shaders")

@@ -8,12 +8,68 @@
 #include <fstream>
 #include <vector>
 
+#include <png.h>
 #include <stb_image.h>
-#include <stb_image_write.h>
 
 #include "minnaert/render/RenderError.h"
 
 namespace mn::render {
+
+namespace {
+
+struct PngSink {
+    std::vector<char>* out;
+    std::string* error;
+};
+
+void pngWrite(png_structp png, png_bytep data, png_size_t size) {
+    auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
+    try {
+        sink->out->insert(sink->out->end(), reinterpret_cast<const char*>(data), reinterpret_cast<const char*>(data) + size);
+    } catch (const std::exception& e) {
+        *sink->error = e.what();
+        png_error(png, "out of memory");
+    }
+}
+void pngFlush(png_structp) {}
+void pngFail(png_structp png, png_const_charp message) {
+    auto* sink = static_cast<PngSink*>(png_get_error_ptr(png));
+    if (sink->error->empty()) *sink->error = message;
+    png_longjmp(png, 1);
+}
+void pngWarn(png_structp, png_const_charp) {}
+
+// Rows of 4-byte RGBA pixels (RGB written when rgb: the fourth byte dropped) to PNG bytes
+// appended to out; false (and why) on a libpng error. Only plain data lives across the
+// setjmp.
+bool encodePng(const std::uint8_t* pixels, int width, int height, std::size_t stride, bool rgb,
+               std::vector<char>& out, std::string& why) {
+    PngSink sink{&out, &why};
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, pngFail, pngWarn);
+    if (!png) {
+        why = "png_create_write_struct failed";
+        return false;
+    }
+    png_infop info = png_create_info_struct(png);
+    if (!info || setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, info ? &info : nullptr);
+        if (why.empty()) why = "libpng error";
+        return false;
+    }
+    png_set_write_fn(png, &sink, pngWrite, pngFlush);
+    png_set_IHDR(png, info, png_uint_32(width), png_uint_32(height), 8, rgb ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA,
+                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_compression_level(png, 1);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+    png_write_info(png, info);
+    if (rgb) png_set_filler(png, 0, PNG_FILLER_AFTER);  // input rows stay RGBA
+    for (int y = 0; y < height; ++y) png_write_row(png, const_cast<png_bytep>(pixels + stride * std::size_t(y)));
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
+    return true;
+}
+
+}  // namespace
 
 void writePng(const std::string& path, int width, int height, std::span<const std::uint8_t> rgba, bool bottomUp) {
     const std::size_t stride = std::size_t(std::max(width, 0)) * 4;
@@ -28,15 +84,24 @@ void writePng(const std::string& path, int width, int height, std::span<const st
             std::memcpy(&flipped[stride * std::size_t(y)], rgba.data() + stride * std::size_t(height - 1 - y), stride);
         pixels = flipped.data();
     }
-    // Encoded in memory, then written and checked: stb's own file writer ignores
-    // write errors (a full disk would leave a truncated PNG).
+    // Encoded in memory (libpng, zlib level 1 and the Sub filter: a 1280 x 720 frame in about
+    // 16 ms against about 100 ms with stb_image_write's own deflate, and a smaller file),
+    // then written and checked, so that a full disk never leaves a truncated PNG. An opaque
+    // frame is written as RGB.
+    bool opaque = true;
+    for (int y = 0; y < height && opaque; ++y) {
+        const std::uint8_t* row = pixels + stride * std::size_t(y);
+        for (int x = 0; x < width; ++x)
+            if (row[4 * x + 3] != 255) {
+                opaque = false;
+                break;
+            }
+    }
     std::vector<char> png;
-    auto append = [](void* context, void* data, int size) {
-        auto* v = static_cast<std::vector<char>*>(context);
-        v->insert(v->end(), static_cast<const char*>(data), static_cast<const char*>(data) + size);
-    };
-    if (!stbi_write_png_to_func(append, &png, width, height, 4, pixels, int(stride)))
-        throw RenderError("writePng: " + path + ": cannot encode PNG");
+    png.reserve(stride * std::size_t(height) / 2);
+    std::string why;
+    if (!encodePng(pixels, width, height, stride, opaque, png, why))
+        throw RenderError("writePng: " + path + ": cannot encode PNG: " + why);
     const std::filesystem::path p(path);
     std::error_code ec;
     if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path(), ec);
