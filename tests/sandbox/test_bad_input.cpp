@@ -614,3 +614,32 @@ TEST_CASE("bad input: the VTU pressure of a resting tank at 30 frames/s is rho g
     CHECK(meanErr < 0.05);
 }
 #endif
+
+TEST_CASE("bad input: --out at a folder that is not a run's keeps its files; a run's own folder is replaced") {
+    const std::string dir = testOutDir("out_foreign");
+    const std::string scene = writeScene(dir, "tank.json", smallTank());
+    const fs::path foreign = fs::path(dir) / "someone";
+    fs::create_directories(foreign / "frames");
+    std::ofstream(foreign / "sound.wav") << "not ours";
+    std::ofstream(foreign / "frames" / "holiday.png") << "not ours";
+    const ChildResult r = runSandbox(quickRun(scene, foreign.string(), {"--duration", "0.05"}), 60);
+    CHECK(r.exitCode == kExitDeviceOrOutput);
+    CHECK(contains(r.err, "sound.wav"));
+    CHECK(contains(r.err, "not an output folder"));
+    CHECK(fs::exists(foreign / "sound.wav"));
+    CHECK(fs::exists(foreign / "frames" / "holiday.png"));
+    CHECK_FALSE(fs::exists(foreign / "metrics.json"));
+
+    // A run's folder, even without metrics.json (metrics off), is replaced by the next run.
+    nlohmann::json j = smallTank();
+    j["output"] = {{"metrics", false}};
+    const std::string quiet = writeScene(dir, "tank_nometrics.json", j);
+    const fs::path own = fs::path(dir) / "own";
+    const ChildResult first = runSandbox(quickRun(quiet, own.string(), {"--duration", "0.05"}), 60);
+    REQUIRE(first.exitCode == 0);
+    CHECK(fs::exists(own / "sound.wav"));
+    CHECK_FALSE(fs::exists(own / "metrics.json"));
+    const ChildResult second = runSandbox(quickRun(quiet, own.string(), {"--duration", "0.05"}), 60);
+    CHECK(second.exitCode == 0);
+    CHECK(fs::exists(own / "sound.wav"));
+}

@@ -13,7 +13,10 @@ public:
     std::string framePath(int index) const;           // dir/frames/frame_00000.png
     std::string snapshotPath(int index) const;        // dir/particles/particles_00000.vtu
     std::string snapshotRelative(int index) const;    // particles/particles_00000.vtu
-    // Removes files of an earlier run that this run would write (frames, snapshots).
+    // Removes files of an earlier run that this run would write (frames, snapshots) and
+    // marks the folder as a run's (.minnaert-output). Throws OutputError, removing
+    // nothing, when the folder holds files of those names but neither the mark nor an
+    // earlier run's metrics.json (--out pointed at a folder that is not this program's).
     void clearPrevious() const;
 
 private:
