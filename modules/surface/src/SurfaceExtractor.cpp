@@ -155,12 +155,14 @@ void SurfaceExtractor::extract(JobSystem& jobs, const Particles& particles, Mesh
     // sampled blocks reach one block beyond the particles' blocks
     const float limit = (static_cast<float>(detail::kLatticeLimit) - 4.0f * static_cast<float>(B)) * c;
 
-    // 1. bin liquid particles into blocks, ascending by block key and by index inside a
-    // block (a stable counting sort over fixed chunks: the same order for any thread count).
+    // 1. bin liquid particles into blocks and their sub-cells, ascending by block key, then
+    // sub-cell, then index (a stable counting sort over fixed chunks: the same order for
+    // any thread count).
     constexpr std::uint64_t kNone = ~std::uint64_t(0);
     keys_.resize(n);
     const std::size_t chunk = 4096, chunks = (n + chunk - 1) / chunk;
-    std::vector<std::size_t> firstBad(chunks, n);
+    std::vector<std::size_t>& firstBad = firstBad_;
+    firstBad.assign(chunks, n);
     jobs.parallelFor("surface.bin.keys", chunks, 1, [&](IndexRange r, unsigned) {
         for (std::size_t q = r.begin; q < r.end; ++q)
             for (std::size_t j = q * chunk; j < std::min(n, (q + 1) * chunk); ++j) {

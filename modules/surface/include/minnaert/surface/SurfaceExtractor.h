@@ -102,6 +102,7 @@ private:
     std::vector<std::uint64_t> keys_;         // per particle: its block's key (~0: not liquid)
     std::vector<std::uint32_t> bucketOf_;     // per particle: its block's index in blockKeys_ K^3 + sub-cell
     std::vector<std::uint32_t> chunkCounts_;  // binning: per chunk and bucket, count then slot
+    std::vector<std::size_t> firstBad_;       // binning: per chunk, its first bad particle (n: none)
     std::vector<Vec3f> sortedPositions_;
     std::vector<float> sortedWeights_;
     std::vector<std::uint64_t> blockKeys_;     // occupied, ascending
