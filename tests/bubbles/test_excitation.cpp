@@ -6,7 +6,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <vector>
+
+#include "minnaert/acoustics/BubbleAcoustics.h"
+#include "minnaert/bubbles/EventAcoustics.h"
 #include "minnaert/bubbles/Excitation.h"
+#include "minnaert/engine/Config.h"
 
 using namespace mn;
 using namespace mn::bubbles;
@@ -136,4 +141,32 @@ TEST_CASE("endedBubble: a burst, an escaped void and an absorbed bubble stop rin
     CHECK(endedBubble(event(BubbleEventKind::Merged, 5, 1.0, 0.01f, 0.1f, 9)) == 9);
     CHECK(endedBubble(event(BubbleEventKind::Created, 5, 1.0, 0.01f, 0.1f)) == 0);
     CHECK(endedBubble(event(BubbleEventKind::Split, 6, 1.0, 0.01f, 0.1f, 5)) == 0);
+}
+
+TEST_CASE("maxAmplitude caps an event's amplitude after its excitation; small bubbles keep theirs") {
+    acoustics::AcousticsConfig c;
+    c.amplitudeScale = 1.8;
+    c.maxAmplitude = 0.35;
+    const acoustics::BubbleAcoustics ac(c);
+    Excitation ex{ExcitationConfig{}};
+    std::vector<BubbleEvent> events = {event(BubbleEventKind::Created, 1, 0.1, 0.017f, 0.05f),
+                                       event(BubbleEventKind::Created, 2, 0.1, 0.0004f, 0.05f)};
+    fillAcoustics(ac, events, &ex);
+    // R = 17 mm: 1.8 x 17 = 30.6 uncapped; 0.4 mm: 0.72, also above the ceiling.
+    CHECK(events[0].amplitude == doctest::Approx(0.35f));
+    CHECK(events[1].amplitude == doctest::Approx(0.35f));
+    std::vector<BubbleEvent> tiny = {event(BubbleEventKind::Created, 3, 0.1, 0.0001f, 0.05f)};
+    fillAcoustics(ac, tiny, &ex);
+    CHECK(tiny[0].amplitude == doctest::Approx(1.8f * 0.1f * ExcitationConfig{}.created));
+    // The pitch is the radius's whatever the ceiling.
+    acoustics::AcousticsConfig open = c;
+    open.maxAmplitude = 0;
+    std::vector<BubbleEvent> again = {event(BubbleEventKind::Created, 4, 0.1, 0.017f, 0.05f)};
+    Excitation ex2{ExcitationConfig{}};
+    fillAcoustics(acoustics::BubbleAcoustics(open), again, &ex2);
+    CHECK(again[0].amplitude > 30.0f);
+    CHECK(again[0].frequency == doctest::Approx(events[0].frequency));
+    // 0 < maxAmplitude < minAmplitude is refused.
+    auto bad = ConfigReader::fromString(R"({"acoustics": {"maxAmplitude": 0.0001}})");
+    CHECK_THROWS_AS(acoustics::readAcousticsConfig(bad), ConfigError);
 }

@@ -163,6 +163,27 @@ TEST_CASE("the default scene shows drops, bubbles and sound") {
 #endif
 }
 
+TEST_CASE("the default scene, as the README runs it, sounds clean: no limiting, no DC, headroom") {
+    // Its whole 2 s: a resolved 17 mm bubble from the third drop once rang 40x louder than the
+    // plinks the scene's level is set for and held the limiter on a third of the frames.
+    const std::string dir = testOutDir("default_clean");
+    const ChildResult r = runSandbox({kScenes + "/default.json", "--headless", "--quiet", "--frames-every", "0",
+                                      "--snapshots-every", "0", "--no-mp4", "--no-trace", "--out", dir},
+                                     150);
+    INFO(r.err);
+    REQUIRE(r.exitCode == 0);
+#if MN_HAVE_SPH && MN_HAVE_BUBBLES && MN_HAVE_AUDIO
+    const nlohmann::json rep = readJsonFile(dir + "/sound_report.json");
+    MESSAGE("default.json: peak " << rep["peak"]["dbfs"] << " dBFS, limiter on " << rep["limiter"]["engagedFrames"]
+                                  << " frames, DC " << rep["dcOffset"]["maxAbs"]);
+    CHECK(rep["limiter"]["engagedFrames"].get<long>() == 0);
+    CHECK(rep["peak"]["dbfs"].get<double>() <= -6.0);
+    CHECK(rep["peak"]["dbfs"].get<double>() >= -30.0);  // and not silent
+    CHECK(rep["dcOffset"]["maxAbs"].get<double>() < 1e-4);
+    CHECK(rep["clippedSamples"].get<long>() == 0);
+#endif
+}
+
 TEST_CASE("an interrupted run stops cleanly with valid files and exit code 130") {
     const std::string dir = testOutDir("interrupted");
     // Interrupt once two snapshots exist (the run itself would take far longer).

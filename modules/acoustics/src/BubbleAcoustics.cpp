@@ -33,6 +33,7 @@ BubbleAcoustics::BubbleAcoustics(const AcousticsConfig& c) : config_(c) {
     require(c.minFrequency >= 0 && c.maxFrequency > c.minFrequency, "minFrequency/maxFrequency",
             "need 0 <= minFrequency < maxFrequency");
     require(c.minAmplitude >= 0, "minAmplitude", "must be >= 0");
+    require(c.maxAmplitude >= 0, "maxAmplitude", "must be >= 0 (0: no ceiling)");
 }
 
 AcousticParameters BubbleAcoustics::evaluate(double radius, double depth) const {
@@ -68,6 +69,8 @@ AcousticsConfig readAcousticsConfig(ConfigReader& scene) {
     c.maxFrequency = r.number("maxFrequency", c.maxFrequency, {.min = 1.0, .max = 1e7});
     if (c.maxFrequency <= c.minFrequency) r.fail("maxFrequency", "must be above minFrequency");
     c.minAmplitude = r.number("minAmplitude", c.minAmplitude, {.min = 0.0, .max = 1e6});
+    c.maxAmplitude = r.number("maxAmplitude", c.maxAmplitude, {.min = 0.0, .max = 1e6});
+    if (c.maxAmplitude > 0 && c.maxAmplitude < c.minAmplitude) r.fail("maxAmplitude", "must be 0 (none) or at least minAmplitude");
     c.strasberg = r.boolean("strasberg", c.strasberg);
     ConfigReader m = r.object("medium");
     Medium& md = c.medium;

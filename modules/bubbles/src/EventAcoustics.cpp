@@ -1,5 +1,6 @@
 #include "minnaert/bubbles/EventAcoustics.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace mn::bubbles {
@@ -15,6 +16,7 @@ void fill(const acoustics::BubbleAcoustics& ac, BubbleEvent& e, float drive) {
         e.decayRate = float(a.decayRate);
         e.glide = float(a.glide);
         e.amplitude = float(a.amplitude) * drive;
+        if (ac.config().maxAmplitude > 0) e.amplitude = std::min(e.amplitude, float(ac.config().maxAmplitude));
         if (a.audible && e.amplitude >= ac.config().minAmplitude) e.flags |= kAudible;
     } catch (const std::invalid_argument&) {
         // no resonance for this radius: silent

@@ -44,6 +44,10 @@ struct AcousticsConfig {
     double minFrequency = 20.0;        // [Hz]
     double maxFrequency = 20000.0;     // [Hz]
     double minAmplitude = 1.0e-3;      // below this: culled [-]
+    // Ceiling of an event's amplitude (after its excitation; 0: none). A level control for
+    // the mix, not physics: a resolved bubble of 17 mm rings 40x louder than a sub-grid one
+    // of 0.4 mm, so a scene tuned for the small ones clips on the large.
+    double maxAmplitude = 0.0;
     bool strasberg = false;            // near-surface pitch rise (Strasberg 1953)
 };
 
@@ -76,7 +80,7 @@ private:
 //   { "kappa": 1.4, "damping": "devin" | "vanDenDoel", "glide": 0.1,
 //     "amplitudeScale": 1, "referenceRadius": 0.001, "amplitudeExponent": 1,
 //     "minFrequency": 20, "maxFrequency": 20000, "minAmplitude": 0.001,
-//     "strasberg": false,
+//     "maxAmplitude": 0 (none), "strasberg": false,
 //     "medium": { "density", "viscosity", "surfaceTension", "soundSpeed", "gamma",
 //                 "thermalDiffusivity", "atmosphericPressure", "gravity" } }
 AcousticsConfig readAcousticsConfig(ConfigReader& scene);
