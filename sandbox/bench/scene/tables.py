@@ -12,7 +12,9 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 import compare  # noqa: E402
+from docblock import replace_in  # noqa: E402
 
 
 def scene_full(path):
@@ -32,11 +34,7 @@ def scene_full(path):
 
 
 def replace(doc, name, table):
-    begin, end = f"<!-- BEGIN {name} -->\n", f"<!-- END {name} -->"
-    b, e = doc.find(begin), doc.find(end)
-    if b < 0 or e < 0:
-        sys.exit(f"tables.py: no block {name} in the document")
-    return doc[:b + len(begin)] + table + "\n" + doc[e:]
+    return replace_in(doc, name, table, "tables.py")
 
 
 def main():

@@ -9,7 +9,11 @@ particle count and resolution, the 1- and 2-thread wall times side by side.
 """
 import argparse
 import csv
+import os
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+from docblock import replace_block  # noqa: E402
 
 
 def table(rows):
@@ -39,15 +43,7 @@ def main():
     a = p.parse_args()
     with open(a.csv) as f:
         rows = list(csv.DictReader(f))
-    with open(a.doc) as f:
-        doc = f.read()
-    begin, end = "<!-- BEGIN surface_bench -->\n", "<!-- END surface_bench -->"
-    b, e = doc.find(begin), doc.find(end)
-    if b < 0 or e < 0:
-        sys.exit("table.py: no block surface_bench in the document")
-    doc = doc[:b + len(begin)] + table(rows) + "\n" + doc[e:]
-    with open(a.doc, "w") as f:
-        f.write(doc)
+    replace_block(a.doc, "surface_bench", table(rows), "surface table.py")
     print(f"rewrote the surface benchmark table of {a.doc}")
 
 
