@@ -13,6 +13,7 @@
 
 #include "minnaert/sph/Force.h"
 #include "PairLanes.h"
+#include "Simd.h"
 
 namespace mn::sph {
 
@@ -41,15 +42,46 @@ public:
                         float* __restrict w = S.a;
                         for (std::size_t t = 0; t < m; ++t) w[t] = K.W(r2[t]);
                     }
-                    // Summed in 4 lanes in list order (PairLanes.h), the same on every build.
-                    Vec3f acc[4] = {};
-                    for (std::size_t t = 0; t < m; ++t) {
-                        const std::uint32_t j = list[t];
-                        if (P.phase[j] != pi) continue;
-                        const float Vj = mass[pi] / P.density[j];
-                        acc[t & 3] += (P.velocity[j] - vi) * (Vj * S.a[t]);
+                    // Summed in 4 lanes in list order (PairLanes.h), the same on every build:
+                    // lane l takes the entries t = l mod 4; pairs of another phase add nothing.
+                    Vec3f sum;
+#if MN_SPH_SSE2
+                    {
+                        const __m128 vix = _mm_set1_ps(vi.x), viy = _mm_set1_ps(vi.y), viz = _mm_set1_ps(vi.z);
+                        const __m128 mi = _mm_set1_ps(mass[pi]);
+                        __m128 ax = _mm_setzero_ps(), ay = _mm_setzero_ps(), az = _mm_setzero_ps();
+                        forEachGroup(list, [&](std::size_t t, const std::uint32_t* j, std::size_t lanes) {
+                            alignas(16) float w4[4];
+                            alignas(16) std::uint32_t same[4];
+                            for (std::size_t l = 0; l < 4; ++l) {
+                                w4[l] = S.a[t + std::min(l, lanes - 1)];
+                                same[l] = l < lanes && P.phase[j[l]] == pi ? ~0u : 0u;
+                            }
+                            __m128 X, Y, Z;
+                            gather3(P.velocity, j, X, Y, Z);
+                            const __m128 rho = _mm_setr_ps(P.density[j[0]], P.density[j[1]], P.density[j[2]], P.density[j[3]]);
+                            const __m128 keep = _mm_load_ps(reinterpret_cast<const float*>(same));
+                            // V_j W_ij, V_j = m / rho_j, zero where the lane is off.
+                            const __m128 w = _mm_and_ps(_mm_mul_ps(_mm_div_ps(mi, rho), _mm_load_ps(w4)), keep);
+                            ax = _mm_add_ps(ax, _mm_and_ps(_mm_mul_ps(_mm_sub_ps(X, vix), w), keep));
+                            ay = _mm_add_ps(ay, _mm_and_ps(_mm_mul_ps(_mm_sub_ps(Y, viy), w), keep));
+                            az = _mm_add_ps(az, _mm_and_ps(_mm_mul_ps(_mm_sub_ps(Z, viz), w), keep));
+                        });
+                        sum = {sumLanes(ax), sumLanes(ay), sumLanes(az)};
                     }
-                    P.acceleration[i] += ((acc[0] + acc[1]) + (acc[2] + acc[3])) * scale;
+#else
+                    {
+                        Vec3f acc[4] = {};
+                        for (std::size_t t = 0; t < m; ++t) {
+                            const std::uint32_t j = list[t];
+                            if (P.phase[j] != pi) continue;
+                            const float Vj = mass[pi] / P.density[j];
+                            acc[t & 3] += (P.velocity[j] - vi) * (Vj * S.a[t]);
+                        }
+                        sum = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+                    }
+#endif
+                    P.acceleration[i] += sum * scale;
                 }
             });
             return 0;
