@@ -24,3 +24,18 @@ def replace_block(doc_path, name, text, script="docblock"):
     doc = replace_in(doc, name, text, script, doc_path)
     with open(doc_path, "w") as f:
         f.write(doc)
+
+
+def table_main(description, block, default_csv, default_doc, table, label):
+    """The command line of a table script: --csv (rows, read as dicts) and --doc (the page);
+    writes table(rows) into the page's block and says so."""
+    import argparse
+    import csv
+    p = argparse.ArgumentParser(description=description, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--csv", default=default_csv)
+    p.add_argument("--doc", default=default_doc)
+    a = p.parse_args()
+    with open(a.csv) as f:
+        rows = list(csv.DictReader(f))
+    replace_block(a.doc, block, table(rows), label)
+    print(f"rewrote the {label} table of {a.doc}")

@@ -6,13 +6,11 @@
 
 Block: <!-- BEGIN render_bench --> ... <!-- END render_bench -->, one row per run.
 """
-import argparse
-import csv
 import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
-from docblock import replace_block  # noqa: E402
+from docblock import table_main  # noqa: E402
 
 WHAT = {
     "surface+bubbles": "surface + {bubbles} bubbles",
@@ -34,14 +32,7 @@ def table(rows):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--csv", default="docs/bench/render.csv")
-    p.add_argument("--doc", default="docs/RENDER.md")
-    a = p.parse_args()
-    with open(a.csv) as f:
-        rows = list(csv.DictReader(f))
-    replace_block(a.doc, "render_bench", table(rows), "render table.py")
-    print(f"rewrote the render benchmark table of {a.doc}")
+    table_main(__doc__, "render_bench", "docs/bench/render.csv", "docs/RENDER.md", table, "render benchmark")
 
 
 if __name__ == "__main__":

@@ -7,13 +7,11 @@
 Block: <!-- BEGIN sph_bench --> ... <!-- END sph_bench -->, one row per benchmark,
 solver and size, the 1- and 2-thread figures side by side.
 """
-import argparse
-import csv
 import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
-from docblock import replace_block  # noqa: E402
+from docblock import table_main  # noqa: E402
 
 WHAT = {
     "neighbour_search": "neighbour search (jittered lattice), list tests as in the solver column",
@@ -48,14 +46,7 @@ def table(rows):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--csv", default="docs/bench/sph.csv")
-    p.add_argument("--doc", default="docs/SPH.md")
-    a = p.parse_args()
-    with open(a.csv) as f:
-        rows = list(csv.DictReader(f))
-    replace_block(a.doc, "sph_bench", table(rows), "sph table.py")
-    print(f"rewrote the SPH benchmark table of {a.doc}")
+    table_main(__doc__, "sph_bench", "docs/bench/sph.csv", "docs/SPH.md", table, "SPH benchmark")
 
 
 if __name__ == "__main__":

@@ -7,13 +7,11 @@
 Block: <!-- BEGIN surface_bench --> ... <!-- END surface_bench -->, one row per shape,
 particle count and resolution, the 1- and 2-thread wall times side by side.
 """
-import argparse
-import csv
 import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
-from docblock import replace_block  # noqa: E402
+from docblock import table_main  # noqa: E402
 
 
 def table(rows):
@@ -37,14 +35,7 @@ def table(rows):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--csv", default="docs/bench/surface.csv")
-    p.add_argument("--doc", default="docs/SURFACE.md")
-    a = p.parse_args()
-    with open(a.csv) as f:
-        rows = list(csv.DictReader(f))
-    replace_block(a.doc, "surface_bench", table(rows), "surface table.py")
-    print(f"rewrote the surface benchmark table of {a.doc}")
+    table_main(__doc__, "surface_bench", "docs/bench/surface.csv", "docs/SURFACE.md", table, "surface benchmark")
 
 
 if __name__ == "__main__":
