@@ -45,6 +45,10 @@ CsvTable runScaling(const SweepOptions& options);
 CsvTable runOscillatorAccuracy(const SweepOptions& options);
 CsvTable runRadiusAccuracy(const SweepOptions& options);
 CsvTable runKnobs(const SweepOptions& options);
+// The mixer's cost [ns per voice-sample] with the interpolation named ("none",
+// "linear", "cubic") and a sine table of tableLength: the fastest batch of 8
+// blocks of 1024 voices (64 when quick) over 2 s (1 s). NaN without the audio module.
+double mixerNsPerVoiceSample(const std::string& interpolation, int tableLength, bool quick);
 
 struct ValidationTables {
     CsvTable runs{{"x"}}, profile{{"x"}}, front{{"x"}}, reference{{"x"}}, order{{"x"}}, anchor{{"x"}};

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <numbers>
+#include <stdexcept>
 
 #include "Sections.h"
 
@@ -26,6 +27,54 @@
 namespace mn::bench {
 
 using Clock = std::chrono::steady_clock;
+
+#if MN_SWEEP_HAVE_AUDIO
+double mixerNsPerVoiceSample(const std::string& interpolation, int tableLength, bool quick) {
+    using namespace mn::audio;
+    Interpolation mode = Interpolation::Linear;
+    if (!interpolationFromName(interpolation, mode))
+        throw std::invalid_argument("mixerNsPerVoiceSample: unknown interpolation '" + interpolation + "'");
+    auto bank = std::make_shared<WaveBank>();
+    const std::uint8_t wf = bank->add(WaveTable::sineCycle(tableLength));
+    AudioConfig cfg;
+    cfg.sampleRate = 48000;
+    cfg.interpolation = mode;
+    cfg.limiter.enabled = false;
+    cfg.limiter.dcBlock = 0.0f;
+    cfg.attackTime = 0.001f;
+    cfg.cullLevel = 1e-9f;
+    const int sr = cfg.sampleRate;
+    Listener listener;  // at the origin looking down -z
+    // Many voices at once, one or two seconds of audio.
+    const int voices = quick ? 64 : 1024;
+    cfg.voices = voices;
+    Mixer mixer(cfg, bank);
+    for (int v = 0; v < voices; ++v) {
+        VoiceEvent e;
+        e.frequency = 200.0f + 7800.0f * float(v) / float(voices);
+        e.damping = 2.0f;
+        e.amplitude = 1e-3f;
+        e.position = {0, 0, -1};
+        e.waveform = wf;
+        mixer.schedule(e, 0);
+    }
+    std::vector<float> out(2 * Mixer::kBlock);
+    const int seconds = quick ? 1 : 2;
+    mixer.render(out.data(), Mixer::kBlock, listener);  // start them
+    // Batches of 8 blocks; the fastest batch is the cost (the machine is shared,
+    // and the fastest batch is the one least disturbed by other processes).
+    const int batches = seconds * sr / (8 * Mixer::kBlock);
+    double best = INFINITY;
+    for (int b = 0; b < batches; ++b) {
+        const Clock::time_point t0 = Clock::now();
+        for (int k = 0; k < 8; ++k) mixer.render(out.data(), Mixer::kBlock, listener);
+        best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
+    }
+    return 1e9 * best / (double(voices) * 8 * Mixer::kBlock);
+}
+#else
+double mixerNsPerVoiceSample(const std::string&, int, bool) { return NAN; }
+#endif
 
 CsvTable runOscillatorAccuracy(const SweepOptions& o) {
     CsvTable t({"interpolation", "table_length", "frequency_hz", "damping_per_s", "glide", "error_db",
@@ -53,35 +102,8 @@ CsvTable runOscillatorAccuracy(const SweepOptions& o) {
         cfg.attackTime = 0.001f;
         cfg.cullLevel = 1e-9f;
         Listener listener;  // at the origin looking down -z
-        // Cost: many voices at once, one second of audio.
-        const int voices = o.quick ? 64 : 1024;
-        double nsPerVoiceSample = NAN;
-        {
-            cfg.voices = voices;
-            Mixer mixer(cfg, bank);
-            for (int v = 0; v < voices; ++v) {
-                VoiceEvent e;
-                e.frequency = 200.0f + 7800.0f * float(v) / float(voices);
-                e.damping = 2.0f;
-                e.amplitude = 1e-3f;
-                e.position = {0, 0, -1};
-                e.waveform = wf;
-                mixer.schedule(e, 0);
-            }
-            std::vector<float> out(2 * Mixer::kBlock);
-            const int seconds = o.quick ? 1 : 2;
-            mixer.render(out.data(), Mixer::kBlock, listener);  // start them
-            // Batches of 8 blocks; the fastest batch is the cost (the machine is shared,
-            // and the fastest batch is the one least disturbed by other processes).
-            const int batches = seconds * sr / (8 * Mixer::kBlock);
-            double best = INFINITY;
-            for (int b = 0; b < batches; ++b) {
-                const Clock::time_point t0 = Clock::now();
-                for (int k = 0; k < 8; ++k) mixer.render(out.data(), Mixer::kBlock, listener);
-                best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
-            }
-            nsPerVoiceSample = 1e9 * best / (double(voices) * 8 * Mixer::kBlock);
-        }
+        // Cost: many voices at once (mixerNsPerVoiceSample).
+        const double nsPerVoiceSample = mixerNsPerVoiceSample(interpolationName(mode), L, o.quick);
         // Accuracy: one voice at a time against the exact signal.
         for (const Tone& tone : tones) {
             cfg.voices = 4;
