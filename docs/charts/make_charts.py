@@ -18,10 +18,14 @@ PNG charts (and SVG with --svg) into CHART_DIR:
                      cost, the tank's pressure against rho g d, the dam break's
                      surge front against the experiments, its error against cost,
                      and the reference library's dam break beside ours (anchor)
+  validation_voices  rendered bubble voices measured from their WAV against Minnaert's
+                     frequency, Devin's damping and the glide model, and the error
+                     against the mixer's cost per voice (validation_voices.csv)
 With --page, the tables between <!-- BEGIN name --> and <!-- END name --> markers
 in that Markdown file are regenerated from the CSVs (the rest is left alone).
 A CSV_DIR written by `bench_sweep --only validation` fills the validation_*
-blocks (its machine.csv the validation_machine block).
+blocks (its machine.csv the validation_machine block; the machine_voices.csv of a
+`--scenes voices` run the validation_voices_machine block).
 Needs Debian's python3-matplotlib (use /usr/bin/python3).
 """
 import argparse
@@ -387,6 +391,108 @@ def chart_validation(runs, profile, front, reference, order, anchor, out_dir):
     save(fig, out_dir, "validation")
 
 
+INTERP_MARKERS = {"none": "s", "linear": "o", "cubic": "D"}
+
+
+def chart_voices(rows, out_dir):
+    """Rendered bubble voices (validation_voices.csv) against their references."""
+    fig, axes = plt.subplots(2, 2, figsize=(10, 7.5))
+    default = [r for r in rows if r["interpolation"] == "linear" and r["table_length"] == "2048"]
+    if not default:
+        default = [r for r in rows if r["is_default"] == "1"]
+    osc0 = (default[0]["interpolation"], default[0]["table_length"]) if default else None
+
+    def sel(model, glide, src=None):
+        return sorted((r for r in (default if src is None else src) if r["damping_model"] == model and num(r["glide"]) == glide),
+                      key=lambda r: num(r["radius"]))
+    glide_on = max((num(r["glide"]) for r in rows), default=0.0)
+    # (a) frequency error against Minnaert
+    ax = axes[0, 0]
+    cheap = [r for r in rows if r["interpolation"] == "none" and r["table_length"] == "16"]
+    for src, colour, name in ((default, "#d62728", f"{osc0[0]}, L {osc0[1]}" if osc0 else ""),
+                              (cheap, "grey", "none, L 16")):
+        for glide, mk in ((0.0, "o"), (glide_on, "^")):
+            pts = [(1e3 * num(r["radius"]), abs(num(r["f_error"]))) for r in sel("devin", glide, src)]
+            pts = [p for p in pts if finite(p[1]) and p[1] > 0]
+            if pts:
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], mk + "-", color=colour, ms=4, lw=0.8,
+                        label=f"{name}, glide {glide:g}")
+    ax.axhline(0.01, color="black", ls=":", lw=0.8, label="test bound 1 %")
+    ax.set_xscale("log"), ax.set_yscale("log")
+    ax.set_xlabel("bubble radius R [mm]"), ax.set_ylabel("|f_start / f_Minnaert - 1|")
+    ax.set_title("voices: frequency against Minnaert (eq. 2.8)")
+    ax.legend(fontsize=7)
+    ax.grid(True, which="both", alpha=0.25)
+    # (b) decay rate against Devin 1959 and van den Doel's fit
+    ax = axes[0, 1]
+    dv, vd = sel("devin", 0.0), sel("vanDenDoel", 0.0)
+    if dv:
+        ax.plot([1e3 * num(r["radius"]) for r in dv], [num(r["decay_devin"]) for r in dv], "k-", lw=1,
+                label="Devin 1959 (published total damping)")
+    if vd:
+        ax.plot([1e3 * num(r["radius"]) for r in vd], [num(r["decay_model"]) for r in vd], "k--", lw=1,
+                label="van den Doel 2005 fit")
+    for model, colour in (("devin", "#d62728"), ("vanDenDoel", "#1f77b4")):
+        for glide, mk in ((0.0, "o"), (glide_on, "^")):
+            pts = [(1e3 * num(r["radius"]), num(r["decay_measured"])) for r in sel(model, glide)]
+            pts = [p for p in pts if finite(p[1])]
+            if pts:
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], mk, color=colour, ms=5, mfc="none",
+                        label=f"measured, {model} voice, glide {glide:g}")
+    ax.set_xscale("log"), ax.set_yscale("log")
+    ax.set_xlabel("bubble radius R [mm]"), ax.set_ylabel("amplitude decay rate d [1/s]")
+    ax.set_title("voices: decay from the WAV against the damping models")
+    ax.legend(fontsize=6)
+    ax.grid(True, which="both", alpha=0.25)
+    # (c) glide: the rise of the instantaneous frequency
+    ax = axes[1, 0]
+    for model, colour in (("devin", "#d62728"), ("vanDenDoel", "#1f77b4")):
+        g = sel(model, glide_on)
+        if g:
+            ax.plot([1e3 * num(r["radius"]) for r in g], [num(r["rise_model"]) for r in g], "-", color=colour, lw=1,
+                    label=f"model xi d, {model}")
+            ax.plot([1e3 * num(r["radius"]) for r in g], [num(r["rise_measured"]) for r in g], "^", color=colour,
+                    ms=5, mfc="none", label=f"measured, {model}")
+    ax.set_xscale("log"), ax.set_yscale("log")
+    ax.set_xlabel("bubble radius R [mm]"), ax.set_ylabel("(df/dt) / f_start [1/s]")
+    ax.set_title(f"voices: pitch glide (xi = {glide_on:g}) against f0 (1 + xi d t)")
+    ax.legend(fontsize=7)
+    ax.grid(True, which="both", alpha=0.25)
+    # (d) error against the mixer's cost per voice, per oscillator setting
+    ax = axes[1, 1]
+    groups = {}
+    for r in rows:
+        if r["damping_model"] == "devin":
+            groups.setdefault((r["interpolation"], r["table_length"]), []).append(r)
+    for metric, colour, label in (("f_error", "#9467bd", "max |f error|"),
+                                  ("decay_error_model", "#2ca02c", "max |decay error| (vs the voice's model)")):
+        pts = []
+        for (interp, length), g in groups.items():
+            e = max((abs(num(r[metric])) for r in g if finite(num(r[metric]))), default=float("nan"))
+            c = num(g[0]["ns_per_voice_sample"])
+            if finite(c) and finite(e) and e > 0:
+                pts.append((c, e))
+                ax.scatter(c, e, s=30, color=colour, marker=INTERP_MARKERS.get(interp, "x"))
+                ax.annotate(length, (c, e), fontsize=6, xytext=(3, 2), textcoords="offset points")
+                if (interp, length) == osc0:
+                    ax.scatter(c, e, s=90, facecolors="none", edgecolors="black", linewidths=1.1)
+        f = pareto(pts)
+        if f:
+            ax.plot([pts[i][0] for i in f], [pts[i][1] for i in f], "--", color=colour, lw=1, label=label)
+    ax.set_yscale("log")
+    ax.set_xlabel("mixer cost [ns per voice-sample]"), ax.set_ylabel("largest error over radii and glide")
+    ax.set_title("voices: error against cost (label: table length)")
+    handles = [plt.Line2D([], [], marker=m, ls="", color="grey", label=i) for i, m in INTERP_MARKERS.items()]
+    handles += [plt.Line2D([], [], marker="o", ls="", mfc="none", mec="black", label="default")]
+    leg = ax.legend(fontsize=7, loc="upper right")
+    ax.add_artist(leg)
+    ax.legend(handles=handles, fontsize=7, loc="lower left")
+    ax.grid(True, which="both", alpha=0.25)
+    fig.suptitle("Bubble voices rendered through the audio path, measured from the WAV")
+    fig.tight_layout(rect=(0, 0, 1, 0.96))
+    save(fig, out_dir, "validation_voices")
+
+
 # ---------------------------------------------------------------- page tables
 
 def fmt(v, digits=3):
@@ -501,6 +607,41 @@ def page_tables(d):
                                        [[r["code"], r["case"], fmt(r["particles"], 6), fmt(r["cost_2t"]),
                                          fmt(100 * num(r["avg_density_error"])), r["source"]]
                                         for r in d["validation_anchor"]])
+    if d.get("validation_voices"):
+        v = d["validation_voices"]
+        default = [r for r in v if r["interpolation"] == "linear" and r["table_length"] == "2048"]
+
+        def pct(x):
+            return fmt(100 * num(x))
+        t["validation_voices"] = table(
+            ["damping model", "glide", "R [mm]", "f Minnaert [Hz]", "f measured [Hz]", "f error [%]",
+             "d model [1/s]", "d Devin [1/s]", "d measured [1/s]", "vs model [%]", "vs Devin [%]",
+             "rise model [1/s]", "rise measured [1/s]", "rise error [%]", ""],
+            [[r["damping_model"], fmt(r["glide"]), fmt(1e3 * num(r["radius"])), fmt(r["f_minnaert"], 5),
+              fmt(r["f_measured"], 5), pct(r["f_error"]), fmt(r["decay_model"], 4), fmt(r["decay_devin"], 4),
+              fmt(r["decay_measured"], 4), pct(r["decay_error_model"]), pct(r["decay_error_devin"]),
+              fmt(r["rise_model"]), fmt(r["rise_measured"]), pct(r["rise_error"]) if num(r["glide"]) > 0 else "-",
+              "**default**" if r["is_default"] == "1" else ""] for r in default])
+        groups = {}
+        for r in v:
+            if r["damping_model"] == "devin":
+                groups.setdefault((r["interpolation"], r["table_length"]), []).append(r)
+
+        def worst(g, k):
+            return fmt(100 * max((abs(num(r[k])) for r in g if finite(num(r[k]))), default=float("nan")))
+        t["validation_voices_cost"] = table(
+            ["interpolation", "table length", "ns / voice-sample", "max f error [%]", "max decay error [%]",
+             "max rise error [%]", "voices", ""],
+            [[i, length, fmt(g[0]["ns_per_voice_sample"]), worst(g, "f_error"), worst(g, "decay_error_model"),
+              worst([r for r in g if num(r["glide"]) > 0], "rise_error"), str(len(g)),
+              "**default**" if any(r["is_default"] == "1" for r in g) else ""]
+             for (i, length), g in groups.items()])
+    if d.get("machine_voices"):  # bench_sweep --only validation --scenes voices
+        m = {r["key"]: r["value"] for r in d["machine_voices"]}
+        t["validation_voices_machine"] = (f"Last run: {m.get('configuration', '?')} configuration "
+                                          f"(validation, voices only), on {m.get('cpu', '?')} with "
+                                          f"{fmt(m.get('hardware threads', '?'))} hardware threads; bench_sweep took "
+                                          f"{fmt(m.get('run time [s]', '?'))} s.")
     if "machine" in t and d.get("machine") and any(r["key"] == "parts" and r["value"] == "validation"
                                                    for r in d["machine"]):
         t["validation_machine"] = t.pop("machine")
@@ -531,7 +672,7 @@ def main():
     WRITE_SVG = args.svg
     names = ["machine", "sweep", "sweep_runs", "stability", "scaling", "sound_oscillator", "sound_radius", "knobs",
              "validation", "validation_profile", "validation_front", "validation_reference", "validation_order",
-             "validation_anchor"]
+             "validation_anchor", "validation_voices", "machine_voices"]
     d = {n: read(os.path.join(args.csv_dir, n + ".csv")) for n in names}
     if not any(d.values()):
         print(f"make_charts: no bench_sweep CSV in {args.csv_dir}", file=sys.stderr)
@@ -549,6 +690,8 @@ def main():
     if d["validation"]:
         chart_validation(d["validation"], d["validation_profile"], d["validation_front"], d["validation_reference"],
                          d["validation_order"], d["validation_anchor"], args.chart_dir)
+    if d["validation_voices"]:
+        chart_voices(d["validation_voices"], args.chart_dir)
     if args.page:
         update_page(args.page, page_tables(d))
     return 0

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <unistd.h>
@@ -14,6 +15,7 @@
 #include "CaseRunner.h"
 #include "Csv.h"
 #include "Sections.h"
+#include "VoiceFit.h"
 
 using namespace mn::bench;
 namespace fs = std::filesystem;
@@ -99,6 +101,74 @@ TEST_CASE("validation: the dam break's surge front against Koshizuka & Oka's exp
     CHECK(std::abs(std::stod(f.rows[0][5]) - 1.0) < 1e-9);
 }
 
+TEST_CASE("validation: the voice measurement recovers a known damped, gliding tone from 16-bit samples") {
+    // A 10 mm, 1 mm and 0.25 mm bubble's tone (f0, d of Devin's model at 5 cm depth; rise
+    // xi d with xi 0 and 0.1): A sin(phi) exp(-d t), phi = 2 pi f0 (t + rise t^2 / 2), on
+    // 16-bit levels. The 0.25 mm tone rings for 15 windows above the floor: the method reads
+    // it within 0.13 % (f) and 0.9 % (d); the others within 0.01 % and 0.2 %.
+    const double sr = 48000;
+    struct Tone {
+        double f, d, rise;
+    };
+    for (const Tone tone : {Tone{329.5, 23.0, 0}, Tone{329.5, 23.0, 2.30}, Tone{3296, 410, 0}, Tone{3296, 410, 41.0},
+                            Tone{13205, 2647, 0}, Tone{13205, 2647, 264.7}}) {
+        std::vector<double> x(std::size_t(sr * std::min(0.3, 10 / tone.d)));
+        for (std::size_t n = 0; n < x.size(); ++n) {
+            const double t = double(n) / sr;
+            const double s = 0.46 * std::sin(2 * std::numbers::pi * tone.f * (t + 0.5 * tone.rise * t * t)) *
+                             std::exp(-tone.d * t);
+            x[n] = std::round(32767 * s) / 32767;
+        }
+        const VoiceFit fit = measureVoice(x, sr, tone.f, 49, 30.0 / 32768, 0.3);
+        INFO("f " << tone.f << " d " << tone.d << " rise " << tone.rise << ": measured f " << fit.fStart << ", d "
+                  << fit.decay << ", rise " << fit.rise << " over " << fit.windows << " windows");
+        CHECK(fit.windows >= 5);
+        CHECK(std::abs(fit.fStart / tone.f - 1) < 2e-3);
+        CHECK(std::abs(fit.decay / tone.d - 1) < 0.015);
+        CHECK(std::abs(fit.rise - tone.rise) < 0.01 * 0.1 * tone.d);  // 1 % of a glide of xi = 0.1
+    }
+    CHECK_THROWS_AS(measureVoice(std::vector<double>(100, 0.0), sr, 0, 0, 1e-3, 1), std::invalid_argument);
+    CHECK_THROWS_AS(measureVoice(std::vector<double>(100, 0.0), sr, 30000, 0, 1e-3, 1), std::invalid_argument);
+    // Silence: no window, no figure (NaN, not zero).
+    const VoiceFit none = measureVoice(std::vector<double>(4800, 0.0), sr, 1000, 0, 1e-3, 1);
+    CHECK(none.windows == 0);
+    CHECK(std::isnan(none.fStart));
+}
+
+TEST_CASE("validation: rendered bubble voices ring at Minnaert's frequency and decay at Devin's rate, glide off and on") {
+    const Runs v{parseCsv(quickTables().voices.toString())};
+    auto num = [&](const std::vector<std::string>& row, const char* name) { return std::stod(row[v.col(name)]); };
+    int checked = 0, cheap = 0;
+    for (const auto& row : v.data.rows) {
+        const std::string model = row[v.col("damping_model")], interp = row[v.col("interpolation")];
+        const double R = num(row, "radius"), glide = num(row, "glide"), L = num(row, "table_length");
+        INFO(model << " glide " << glide << " " << interp << " L " << L << " R " << R << ": f error "
+                   << num(row, "f_error") << ", decay error vs model " << num(row, "decay_error_model")
+                   << ", vs Devin " << num(row, "decay_error_devin") << ", rise error " << num(row, "rise_error"));
+        REQUIRE(num(row, "windows") >= 5);
+        if (interp == "linear" && L == 2048) {  // the default oscillator
+            // Measured: f within 0.05 %, d within 0.7 % (0.25 mm, glide on: the method's own
+            // resolution there, above), the rise within 0.5 %.
+            CHECK(std::abs(num(row, "f_error")) < 0.002);
+            CHECK(std::abs(num(row, "decay_error_model")) < 0.02);
+            if (model == "devin") CHECK(std::abs(num(row, "decay_error_devin")) < 0.02);
+            // van den Doel's fit is 11 to 13 % below Devin's damping (docs/BENCHMARKS.md).
+            if (model == "vanDenDoel") CHECK(num(row, "decay_error_devin") < -0.05);
+            if (glide > 0) CHECK(std::abs(num(row, "rise_error")) < 0.02);
+            CHECK(num(row, "ns_per_voice_sample") > 0);
+            ++checked;
+        } else if (interp == "none" && L == 16) {
+            // The cheapest oscillator (harmonics at -19 dB bias the one-tone fit): measured
+            // f within 0.7 %, d within 5.5 % at these radii.
+            CHECK(std::abs(num(row, "f_error")) < 0.015);
+            CHECK(std::abs(num(row, "decay_error_model")) < 0.10);
+            ++cheap;
+        }
+    }
+    CHECK(checked == 12);  // 0.25, 1 and 10 mm x glide off, on x Devin, van den Doel
+    CHECK(cheap == 6);
+}
+
 TEST_CASE("validation: a missing or broken scene file is a clear error") {
     CaseSpec spec;
     spec.sceneFile = "/nonexistent/validation/tank.json";
@@ -125,10 +195,13 @@ TEST_CASE("validation: the chart script draws the validation chart and fills the
     t.front.write((dir / "validation_front.csv").string());
     t.reference.write((dir / "validation_reference.csv").string());
     t.order.write((dir / "validation_order.csv").string());
+    t.voices.write((dir / "validation_voices.csv").string());
     {
         std::ofstream page(dir / "page.md");
         page << "<!-- BEGIN validation_hydrostatic -->\n<!-- END validation_hydrostatic -->\n"
-                "<!-- BEGIN validation_dambreak -->\n<!-- END validation_dambreak -->\n";
+                "<!-- BEGIN validation_dambreak -->\n<!-- END validation_dambreak -->\n"
+                "<!-- BEGIN validation_voices -->\n<!-- END validation_voices -->\n"
+                "<!-- BEGIN validation_voices_cost -->\n<!-- END validation_voices_cost -->\n";
     }
     const std::string cmd = py + " " + std::string(MN_SOURCE_DIR) + "/docs/charts/make_charts.py " + dir.string() + " " +
                             (dir / "charts").string() + " --page " + (dir / "page.md").string() + " > " +
@@ -137,9 +210,15 @@ TEST_CASE("validation: the chart script draws the validation chart and fills the
     const fs::path png = dir / "charts" / "validation.png";
     REQUIRE(fs::exists(png));
     CHECK(fs::file_size(png) > 1000);
+    const fs::path voices = dir / "charts" / "validation_voices.png";
+    REQUIRE(fs::exists(voices));
+    CHECK(fs::file_size(voices) > 1000);
     std::ifstream f(dir / "page.md");
     const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
     CHECK(text.find("| dfsph | 0.0146 | 1 | 1000 |") != std::string::npos);
     CHECK(text.find("**default**") != std::string::npos);
+    // The voices' blocks: a row per default-oscillator voice, one per oscillator setting.
+    CHECK(text.find("| devin | 0.1 | 1 |") != std::string::npos);
+    CHECK(text.find("| none | 16 |") != std::string::npos);
     fs::remove_all(dir);
 }

@@ -18,7 +18,8 @@ add_library(mn_bench_sweep_core STATIC
   SoundSection.cpp
   StabilitySection.cpp
   SweepSection.cpp
-  ValidationSection.cpp)
+  ValidationSection.cpp
+  VoiceValidation.cpp)
 target_include_directories(mn_bench_sweep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mn_bench_sweep_core PUBLIC mn_bench_stability minnaert::sph minnaert::flags)
 foreach(m bubbles audio surface)

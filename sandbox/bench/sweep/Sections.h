@@ -15,7 +15,9 @@
 //              against depth), validation_front.csv (dam-break front against
 //              time), validation_reference.csv (the experiments' points),
 //              validation_order.csv (convergence order in the spacing),
-//              validation_anchor.csv (the reference library's dam break beside ours)
+//              validation_anchor.csv (the reference library's dam break beside ours),
+//              validation_voices.csv (rendered bubble voices against Minnaert's
+//              frequency, Devin's damping and the glide model; VoiceValidation.cpp)
 #include <functional>
 #include <string>
 #include <vector>
@@ -52,8 +54,13 @@ double mixerNsPerVoiceSample(const std::string& interpolation, int tableLength, 
 
 struct ValidationTables {
     CsvTable runs{{"x"}}, profile{{"x"}}, front{{"x"}}, reference{{"x"}}, order{{"x"}}, anchor{{"x"}};
+    CsvTable voices{{"x"}};
 };
+// Runs the cases --scenes names (hydrostatic, dambreak, anchor, voices; empty: all);
+// the tables of the cases not run stay empty.
 ValidationTables runValidation(const SweepOptions& options);
+// The voices case alone: one row per rendered voice (VoiceValidation.cpp).
+CsvTable runVoiceValidation(const SweepOptions& options);
 
 // Default settings marked on the charts.
 inline constexpr const char* kDefaultSolver = "dfsph";

@@ -122,7 +122,7 @@ std::vector<CaseSpec> damBreakRuns(const SweepOptions& o) {
 bool wanted(const SweepOptions& o, const std::string& solver) {
     return o.solvers.empty() || std::find(o.solvers.begin(), o.solvers.end(), solver) != o.solvers.end();
 }
-// --scenes hydrostatic,dambreak,anchor picks validation cases (empty: all).
+// --scenes hydrostatic,dambreak,anchor,voices picks validation cases (empty: all).
 bool wantedCase(const SweepOptions& o, const char* name) {
     return o.scenes.empty() || std::find(o.scenes.begin(), o.scenes.end(), name) != o.scenes.end();
 }
@@ -171,8 +171,9 @@ ValidationTables runValidation(const SweepOptions& o) {
     T.reference = CsvTable({"series", "T", "Z", "source"});
     T.order = CsvTable({"case", "metric", "solver", "dt_factor", "order", "points", "spacing_min", "spacing_max"});
     T.anchor = CsvTable({"code", "case", "particles", "cost_2t", "avg_density_error", "source"});
-    for (const Series& s : frontExperiments())
-        for (const auto& [t, z] : s.points) T.reference.addRow({std::string(s.name), t, z, std::string(s.source)});
+    if (wantedCase(o, "dambreak"))
+        for (const Series& s : frontExperiments())
+            for (const auto& [t, z] : s.points) T.reference.addRow({std::string(s.name), t, z, std::string(s.source)});
 
     std::vector<Metric> metrics;
     const char* hydroRef = "hydrostatics: p = rho0 g d";
@@ -262,6 +263,11 @@ ValidationTables runValidation(const SweepOptions& o) {
         T.anchor.addRow({std::string("SPlisHSPlasH"), std::string("dam_break_59k DFSPH 1 s"), kAnchorParticles,
                          kAnchorCost, kAnchorDensityError,
                          std::string("shared/anchors.csv (median of 3 quiet runs on this machine kind)")});
+    }
+
+    if (wantedCase(o, "voices")) {
+        say(o, "validation: bubble voices (Minnaert, Devin 1959, glide)");
+        T.voices = runVoiceValidation(o);
     }
 
     // Long table with the Pareto front per case and metric (signed bias: no front).

@@ -3,7 +3,8 @@
 //               [--max-particles N] [--scenes tank,dambreak,...] [--solvers dfsph,...]
 //               [--scene-dir scenes]
 // Writes DIR/{sweep_runs,sweep,stability,scaling,sound_oscillator,sound_radius,knobs}.csv
-// and DIR/validation*.csv
+// and DIR/validation*.csv (only those of the validation cases that ran), and where and
+// how in DIR/machine.csv (DIR/machine_<cases>.csv for a run of some --scenes)
 // (default DIR out/bench; --csv PATH sets the main sweep table's path).
 #include <chrono>
 #include <ctime>
@@ -14,6 +15,7 @@
 #include <iostream>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include <CLI/CLI.hpp>
 
@@ -68,7 +70,7 @@ int main(int argc, char** argv) {
     app.add_option("--max-particles", options.maxParticles,
                    "scaling: largest particle count (10000..1000000; default 1000000)")
         ->check(CLI::Range(std::size_t(10000), std::size_t(1000000)));
-    app.add_option("--scenes", scenes, "sweep: comma-separated cases (tank,dambreak,bubble,drop); validation: hydrostatic,dambreak,anchor");
+    app.add_option("--scenes", scenes, "sweep: comma-separated cases (tank,dambreak,bubble,drop); validation: hydrostatic,dambreak,anchor,voices");
     app.add_option("--solvers", solvers, "comma-separated pressure solvers (default: all)");
     app.add_flag("--no-one-thread", noOneThread, "sweep: skip the 1-thread timing runs");
     app.add_option("--case", oneCase,
@@ -151,12 +153,15 @@ int main(int argc, char** argv) {
         if (wants("validation")) {
             std::cout << "validation" << std::endl;
             const mn::bench::ValidationTables v = mn::bench::runValidation(options);
-            v.runs.write(out + "/validation.csv");
-            v.profile.write(out + "/validation_profile.csv");
-            v.front.write(out + "/validation_front.csv");
-            v.reference.write(out + "/validation_reference.csv");
-            v.order.write(out + "/validation_order.csv");
-            if (!v.anchor.rows().empty()) v.anchor.write(out + "/validation_anchor.csv");
+            // Only the tables of the cases that ran: a run of some cases (--scenes) leaves
+            // the other cases' files in DIR as they are.
+            const std::pair<const mn::bench::CsvTable*, const char*> tables[] = {
+                {&v.runs, "validation"},          {&v.profile, "validation_profile"},
+                {&v.front, "validation_front"},   {&v.reference, "validation_reference"},
+                {&v.order, "validation_order"},   {&v.anchor, "validation_anchor"},
+                {&v.voices, "validation_voices"}};
+            for (const auto& [table, name] : tables)
+                if (!table->rows().empty()) table->write(out + "/" + name + ".csv");
         }
     } catch (const std::exception& e) {
         std::cerr << "bench_sweep: " << e.what() << "\n";
@@ -164,7 +169,10 @@ int main(int argc, char** argv) {
     }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     try {
-        machineTable(options, only, s).write(out + "/machine.csv");
+        // A run of some cases (--scenes) keeps the full run's record: machine_<cases>.csv.
+        std::string machine = "machine";
+        for (const std::string& c : options.scenes) machine += "_" + c;
+        machineTable(options, only, s).write(out + "/" + machine + ".csv");
     } catch (const std::exception& e) {
         std::cerr << "bench_sweep: " << e.what() << "\n";
         return 1;
