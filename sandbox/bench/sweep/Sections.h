@@ -15,7 +15,9 @@
 //              against depth), validation_front.csv (dam-break front against
 //              time), validation_reference.csv (the experiments' points),
 //              validation_order.csv (convergence order in the spacing),
-//              validation_anchor.csv (the reference library's dam break beside ours)
+//              validation_anchor.csv (the reference library's dam break beside ours),
+//              validation_voices.csv (rendered bubble voices against Minnaert's
+//              frequency, Devin's damping and the glide model; VoiceValidation.cpp)
 #include <functional>
 #include <string>
 #include <vector>
@@ -45,11 +47,20 @@ CsvTable runScaling(const SweepOptions& options);
 CsvTable runOscillatorAccuracy(const SweepOptions& options);
 CsvTable runRadiusAccuracy(const SweepOptions& options);
 CsvTable runKnobs(const SweepOptions& options);
+// The mixer's cost [ns per voice-sample] with the interpolation named ("none",
+// "linear", "cubic") and a sine table of tableLength: the fastest batch of 8
+// blocks of 1024 voices (64 when quick) over 2 s (1 s). NaN without the audio module.
+double mixerNsPerVoiceSample(const std::string& interpolation, int tableLength, bool quick);
 
 struct ValidationTables {
     CsvTable runs{{"x"}}, profile{{"x"}}, front{{"x"}}, reference{{"x"}}, order{{"x"}}, anchor{{"x"}};
+    CsvTable voices{{"x"}};
 };
+// Runs the cases --scenes names (hydrostatic, dambreak, anchor, voices; empty: all);
+// the tables of the cases not run stay empty.
 ValidationTables runValidation(const SweepOptions& options);
+// The voices case alone: one row per rendered voice (VoiceValidation.cpp).
+CsvTable runVoiceValidation(const SweepOptions& options);
 
 // Default settings marked on the charts.
 inline constexpr const char* kDefaultSolver = "dfsph";
