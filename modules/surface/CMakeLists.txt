@@ -1,8 +1,10 @@
 # Liquid surface extraction: sparse parallel Marching Cubes of the particles'
-# normalised density field, mesh export (PLY, OBJ). See docs/SURFACE.md.
+# normalised density field, mesh export (PLY, OBJ), diffuse spray/foam/bubble
+# particles (Ihmsen et al. 2012). See docs/SURFACE.md, docs/RENDER.md.
 mn_add_module(surface
   SOURCES
     src/BlockMesher.cpp
+    src/DiffuseParticles.cpp
     src/ImplicitSurface.cpp
     src/MarchingCubesTables.cpp
     src/MeshExport.cpp

@@ -3,6 +3,7 @@ mn_add_test(test_surface
     MarchingCubesTest.cpp
     ParticleSurfaceTest.cpp
     SurfaceConfigTest.cpp
+    DiffuseParticlesTest.cpp
     MeshExportTest.cpp
     MeshSmoothingTest.cpp
   LIBS minnaert::surface

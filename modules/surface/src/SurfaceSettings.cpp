@@ -34,6 +34,7 @@ SurfaceConfig readSurfaceConfig(ConfigReader& scene) {
     if (c.iso >= 1.0) s.fail("iso", "must be below 1 (the field is 1 inside the liquid)");
     c.blockCells = s.integer("blockCells", c.blockCells, {.min = 2, .max = 64});
     c.smoothing = s.integer("smoothing", c.smoothing, {.min = 0, .max = 100});
+    c.spray = readSprayConfig(s);
     s.finish();
     return c;
 }

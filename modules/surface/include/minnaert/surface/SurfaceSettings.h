@@ -11,9 +11,11 @@
 //   iso           [1]     0.45   iso level of the normalised liquid field (1 = full liquid)
 //   blockCells    [1]     8      cells per block edge of the sparse grid
 //   smoothing     [1]     16     Taubin lambda|mu iterations on the mesh, weighted (MeshSmoothing.h); 0: off
+//   spray         {...}          diffuse spray, foam and bubbles (DiffuseParticles.h)
 #include <string>
 
 #include "minnaert/engine/Config.h"
+#include "minnaert/surface/DiffuseParticles.h"
 
 namespace mn::surface {
 
@@ -26,6 +28,7 @@ struct SurfaceConfig {
     double iso = 0.45;          // normalised field level
     int blockCells = 8;
     int smoothing = 16;
+    SprayConfig spray;
 };
 
 struct Settings {
