@@ -225,6 +225,60 @@ TEST_CASE("headless frame: particle debug view draws coloured sprites, not the s
     CHECK(pixelDifference(img, sky, W / 2, H / 2) == 0);
 }
 
+TEST_CASE("headless frame: spray changes pixels only inside its sprites, and not behind the liquid") {
+    const auto sphere = makeUvSphere({0, 0, 0}, 0.25f, 48, 96);
+    const OrbitCamera cam = testCamera();
+    FrameInput frame;
+    frame.surface = makeMeshView(sphere);
+    const Image without = renderFrame(smallConfig(), cam, frame);
+    // A ring of drops above and around the liquid, and one hidden behind it.
+    std::vector<Vec3f> spray;
+    for (int k = 0; k < 12; ++k) {
+        const float a = 6.2831853f * float(k) / 12;
+        spray.push_back({0.4f * std::cos(a), 0.3f + 0.1f * std::sin(3 * a), 0.4f * std::sin(a)});
+    }
+    const Vec3f eye = cam.eye();
+    const Vec3f hidden = normalized(Vec3f{0, 0, 0} - eye) * 0.45f;  // behind the sphere's centre
+    spray.push_back(hidden);
+    const std::vector<float> opacity(spray.size(), 1.0f);
+    frame.spray = {spray, opacity, 0.03f, 0.0f};
+    const Image with = renderFrame(smallConfig(), cam, frame);
+    // Each sprite: a disc of radius r * ppu / distance pixels about its projected centre.
+    const Eigen::Matrix4f vp = cam.viewProjection(float(W) / float(H));
+    const float ppu = 0.5f * float(H) * cam.projection(float(W) / float(H))(1, 1);
+    struct Disc {
+        float x, y, r;
+    };
+    std::vector<Disc> discs;
+    for (std::size_t i = 0; i + 1 < spray.size(); ++i) {
+        const Eigen::Vector4f c = vp * Eigen::Vector4f(spray[i].x, spray[i].y, spray[i].z, 1);
+        discs.push_back({(c.x() / c.w() * 0.5f + 0.5f) * W, (0.5f - c.y() / c.w() * 0.5f) * H,
+                         0.03f * ppu / length(spray[i] - eye)});
+    }
+    int centresDiffer = 0, outsideDiffer = 0;
+    for (const Disc& d : discs) centresDiffer += pixelDifference(without, with, int(d.x), int(d.y)) > 10;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            bool inSprite = false;
+            for (const Disc& d : discs)
+                inSprite = inSprite || std::hypot(x + 0.5f - d.x, y + 0.5f - d.y) < d.r + 1.0f;
+            if (!inSprite) outsideDiffer += pixelDifference(without, with, x, y) > 0;
+        }
+    INFO("sprite centres that changed: " << centresDiffer << " of " << discs.size()
+                                          << ", changed pixels outside the sprites: " << outsideDiffer);
+    CHECK(centresDiffer == int(discs.size()));
+    CHECK(outsideDiffer == 0);  // includes the hidden drop's pixels
+    if (outsideDiffer || centresDiffer != int(discs.size())) writePng(test::testOutputPath("spray.png"), with);
+    // The spray is brighter than what it covers (white over sky and water).
+    int brighter = 0;
+    for (const Disc& d : discs) {
+        int a = 0, b = 0;
+        for (int c = 0; c < 3; ++c) a += without.pixel(int(d.x), int(d.y))[c], b += with.pixel(int(d.x), int(d.y))[c];
+        brighter += b > a;
+    }
+    CHECK(brighter == int(discs.size()));
+}
+
 TEST_CASE("headless frame: bad input is an error, not a crash") {
     const std::vector<Vec3f> positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
     const std::vector<Vec3f> normals = {{0, 0, 1}};
@@ -236,6 +290,12 @@ TEST_CASE("headless frame: bad input is an error, not a crash") {
     const Vec3f c[] = {{0, 0, 0}};
     bubbles.bubbles.centers = c;
     CHECK_THROWS_AS(renderFrame(smallConfig(), testCamera(), bubbles), RenderError);
+    FrameInput spray;
+    const float opacity[] = {0.5f, 0.5f};
+    spray.spray = {c, opacity};
+    CHECK_THROWS_AS(renderFrame(smallConfig(), testCamera(), spray), RenderError);
+    spray.spray = {c, {}, 0.0f};
+    CHECK_THROWS_AS(renderFrame(smallConfig(), testCamera(), spray), RenderError);
 }
 
 TEST_CASE("headless frame: a small scene matches the reference image") {

@@ -17,7 +17,8 @@ const char* kPrograms[][2] = {{"sky.vert", "sky.frag"},
                               {"surface.vert", "depth.frag"},
                               {"bubble.vert", "bubble.frag"},
                               {"particles.vert", "particles.frag"},
-                              {"container.vert", "container.frag"}};
+                              {"container.vert", "container.frag"},
+                              {"spray.vert", "spray.frag"}};
 }  // namespace
 
 TEST_CASE("shader log translation: Mesa, NVIDIA and other formats map to file:line") {

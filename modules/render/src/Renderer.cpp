@@ -62,13 +62,14 @@ void setVec3(const ShaderProgram& p, const char* name, Vec3f v) { glUniform3f(p.
 
 struct Renderer::Gpu {
     ShaderLibrary library;
-    ShaderProgram sky, surface, bubble, particles, container;
+    ShaderProgram sky, surface, bubble, particles, container, spray;
     GLuint emptyVao = 0;
     GLuint environment = 0;
-    MeshBuffers surfaceMesh, particleBuffers, containerFaces, containerFloor, containerLines;
+    MeshBuffers surfaceMesh, particleBuffers, sprayBuffers, containerFaces, containerFloor, containerLines;
     // Bubbles: per-instance (centre, radius), ray-cast impostor quads.
     GLuint bubbleVao = 0, instanceVbo = 0;
     std::vector<float> instanceScratch;
+    std::vector<Vec3f> sprayScratch;
     // Bubble pass target.
     GLuint bubbleFbo = 0, bubbleColor = 0, bubbleDepth = 0;
     int bubbleWidth = 0, bubbleHeight = 0;
@@ -89,6 +90,8 @@ struct Renderer::Gpu {
         ShaderProgram p(library, "particles.vert", "particles.frag");
         ShaderProgram c(library, "container.vert", "container.frag");
         ShaderProgram d(library, "surface.vert", "depth.frag");
+        ShaderProgram y(library, "spray.vert", "spray.frag");
+        spray = std::move(y);
         depthOnly = std::move(d);
         sky = std::move(s);
         surface = std::move(f);
@@ -207,6 +210,7 @@ Renderer::Renderer(const RenderConfig& config) : config_(config), gpu_(std::make
 
     g.surfaceMesh.create(true);
     g.particleBuffers.create(false);
+    g.sprayBuffers.create(false);
     g.containerFaces.create(false);
     g.containerFloor.create(false);
     g.containerLines.create(false);
@@ -227,6 +231,7 @@ Renderer::~Renderer() {
     Gpu& g = *gpu_;
     g.surfaceMesh.destroy();
     g.particleBuffers.destroy();
+    g.sprayBuffers.destroy();
     g.containerFaces.destroy();
     g.containerFloor.destroy();
     g.containerLines.destroy();
@@ -251,11 +256,17 @@ void Renderer::render(const RenderTarget& target, const OrbitCamera& camera, con
         throw RenderError("Renderer::render: bubbles need one radius per centre");
     if (!frame.particles.colors.empty() && frame.particles.colors.size() != frame.particles.positions.size())
         throw RenderError("Renderer::render: particles need one colour per position (or none)");
+    if (!frame.spray.opacity.empty() && frame.spray.opacity.size() != frame.spray.positions.size())
+        throw RenderError("Renderer::render: spray needs one opacity per position (or none)");
+    if (!frame.spray.positions.empty() &&
+        (!(frame.spray.radius > 0) || !std::isfinite(frame.spray.radius) || !std::isfinite(frame.spray.depthBias)))
+        throw RenderError("Renderer::render: spray radius must be positive and finite");
 
     const bool drawSurface = config_.view != ViewMode::Particles && !mesh.empty();
     const bool drawParticles = config_.view != ViewMode::Surface && !frame.particles.positions.empty();
     const bool hasBubbles = config_.drawBubbles && !frame.bubbles.centers.empty();
     const bool drawContainer = config_.drawContainer && frame.container.shape != ContainerShape::None;
+    const bool drawSpray = !frame.spray.positions.empty();
 
     const float aspect = float(target.width) / float(target.height);
     const Eigen::Matrix4f view = camera.view();
@@ -297,6 +308,13 @@ void Renderer::render(const RenderTarget& target, const OrbitCamera& camera, con
             g.instanceScratch[i * 4 + 3] = frame.bubbles.radii[i];
         }
         upload<float>(GL_ARRAY_BUFFER, g.instanceVbo, g.instanceScratch);
+    }
+    if (drawSpray) {
+        upload(GL_ARRAY_BUFFER, g.sprayBuffers.vbo[0], frame.spray.positions);
+        g.sprayScratch.resize(frame.spray.positions.size());
+        for (std::size_t i = 0; i < g.sprayScratch.size(); ++i)
+            g.sprayScratch[i] = {frame.spray.opacity.empty() ? 0.6f : std::clamp(frame.spray.opacity[i], 0.0f, 1.0f), 0, 0};
+        upload<Vec3f>(GL_ARRAY_BUFFER, g.sprayBuffers.vbo[1], g.sprayScratch);
     }
     if (drawContainer) g.updateContainer(frame.container);
     stats_.uploadMs = msSince(t0);
@@ -452,7 +470,29 @@ void Renderer::render(const RenderTarget& target, const OrbitCamera& camera, con
         glDisable(GL_BLEND);
     }
 
-    // 6. Glass walls (back faces, then front faces) and edges, transparent.
+    // 6. Spray and foam: translucent white sprites over what is drawn, behind nearer
+    // surfaces (depth test, no depth write). One colour for all, so the blend's result
+    // does not depend on the order.
+    if (drawSpray) {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        glDepthMask(GL_FALSE);
+        glEnable(GL_PROGRAM_POINT_SIZE);
+        g.spray.use();
+        setMatrix(g.spray, "uView", view);
+        setMatrix(g.spray, "uProjection", projection);
+        glUniform1f(g.spray.uniform("uRadius"), frame.spray.radius);
+        glUniform1f(g.spray.uniform("uPixelsPerUnit"), 0.5f * float(target.height) * projection(1, 1));
+        glUniform1f(g.spray.uniform("uDepthBias"), frame.spray.depthBias);
+        glUniform1f(g.spray.uniform("uNear"), camera.config().nearPlane);
+        glBindVertexArray(g.sprayBuffers.vao);
+        glDrawArrays(GL_POINTS, 0, GLsizei(frame.spray.positions.size()));
+        glDisable(GL_PROGRAM_POINT_SIZE);
+        glDepthMask(GL_TRUE);
+        glDisable(GL_BLEND);
+    }
+
+    // 7. Glass walls (back faces, then front faces) and edges, transparent.
     if (drawContainer) {
         glEnable(GL_BLEND);
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -479,6 +519,7 @@ void Renderer::render(const RenderTarget& target, const OrbitCamera& camera, con
     stats_.triangles = drawSurface ? mesh.indices.size() / 3 : 0;
     stats_.bubbles = hasBubbles ? frame.bubbles.centers.size() : 0;
     stats_.particles = drawParticles ? frame.particles.positions.size() : 0;
+    stats_.spray = drawSpray ? frame.spray.positions.size() : 0;
     if (const GLenum e = glGetError(); e != GL_NO_ERROR)
         throw RenderError("Renderer::render: OpenGL error 0x" + std::to_string(e));
 }

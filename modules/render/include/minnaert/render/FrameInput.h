@@ -41,6 +41,14 @@ struct BubbleView {
     std::span<const float> radii;    // [m], same size as centers
 };
 
+// Diffuse particles above and on the surface (spray, foam): white translucent sprites.
+struct SprayView {
+    std::span<const Vec3f> positions;  // [m]
+    std::span<const float> opacity;    // [0, 1], one per position; empty: 0.6 for all
+    float radius = 0.0015f;            // sprite radius [m]
+    float depthBias = 0;               // [m] drawn this much nearer the eye (foam on the surface)
+};
+
 enum class ContainerShape { None, Box, Cylinder };
 // The container in its local frame, placed by transform (local -> world):
 // box: centred at the origin with halfExtents; cylinder: axis y, centred at
@@ -58,6 +66,7 @@ struct FrameInput {
     MeshView surface;
     ParticleView particles;
     BubbleView bubbles;
+    SprayView spray;
     ContainerView container;
 };
 

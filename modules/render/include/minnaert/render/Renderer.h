@@ -11,7 +11,8 @@
 //      bubble texture where alpha marks a bubble behind the surface, except
 //      where the ray totally internally reflects (3.3.3), which keeps bubbles
 //      and surface consistent;
-//   5. container front faces and edges (transparent glass).
+//   5. spray and foam: white point sprites, blended, depth-tested, no depth write;
+//   6. container front faces and edges (transparent glass).
 // Needs a current OpenGL 3.3 core context (GlContext.h) for its whole life.
 // Not thread safe: call from the thread whose context is current.
 #include <memory>
@@ -27,6 +28,7 @@ struct RenderStats {
     std::size_t triangles = 0;
     std::size_t bubbles = 0;
     std::size_t particles = 0;
+    std::size_t spray = 0;
     double uploadMs = 0;  // CPU time spent copying the frame's data to GL buffers
     double submitMs = 0;  // CPU time issuing the draw calls (not GPU time)
 };
