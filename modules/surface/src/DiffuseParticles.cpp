@@ -149,6 +149,7 @@ void DiffuseParticles::step(JobSystem& jobs, const DiffuseInput& in, float dt) {
     sortedV_.resize(n);
     cells_.clear();
     cellBegin_.clear();
+    slotCell_.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
         sortedX_[k] = in.positions[order[k].second];
         sortedV_[k] = in.velocities[order[k].second];
@@ -156,6 +157,7 @@ void DiffuseParticles::step(JobSystem& jobs, const DiffuseInput& in, float dt) {
             cells_.push_back(order[k].first);
             cellBegin_.push_back(std::uint32_t(k));
         }
+        slotCell_[k] = std::uint32_t(cells_.size() - 1);
     }
     cellBegin_.push_back(std::uint32_t(n));
     // f(slot) for every liquid particle within h of x, in a fixed order.
@@ -251,13 +253,34 @@ void DiffuseParticles::step(JobSystem& jobs, const DiffuseInput& in, float dt) {
     lifetime0_.resize(w);
 
     // --- 2. spawn: potentials of the fast liquid particles (Ihmsen sec. 4.1) ---
-    if (w < S.maxParticles && n > 0 && (S.trappedAirRate > 0 || S.waveCrestRate > 0)) {
+    const float vMin2 = S.speedMin * S.speedMin;
+    // Only particles faster than speedMin spawn (I_k = 0 below it): normals are needed in
+    // the cells next to theirs only.
+    nearFast_.assign(cells_.size(), 0);
+    bool anyFast = false;
+    for (std::size_t s = 0; s < n; ++s) {
+        if (!(dot(sortedV_[s], sortedV_[s]) > vMin2)) continue;
+        anyFast = true;
+        const std::uint64_t key = cells_[slotCell_[s]];
+        const int cx = int((key >> 42) & 0x1FFFFF) - kBias, cy = int((key >> 21) & 0x1FFFFF) - kBias,
+                  cz = int(key & 0x1FFFFF) - kBias;
+        for (int dx = -1; dx <= 1; ++dx)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dz = -1; dz <= 1; ++dz) {
+                    const auto it = std::lower_bound(cells_.begin(), cells_.end(), cellKey(cx + dx, cy + dy, cz + dz));
+                    if (it != cells_.end() && *it == cellKey(cx + dx, cy + dy, cz + dz)) nearFast_[std::size_t(it - cells_.begin())] = 1;
+                }
+    }
+    if (anyFast && w < S.maxParticles && (S.trappedAirRate > 0 || S.waveCrestRate > 0)) {
         // Surface normals n_i = sum (x_i - x_j) W / |.|, kept where the neighbours are lopsided
         // (|sum (x_i - x_j) W| / sum |x_i - x_j| W > 0.25), else 0: the bulk has none.
         normal_.resize(n);
-        const float vMin2 = S.speedMin * S.speedMin;
         jobs.parallelFor("spray.normals", n, grain, [&](IndexRange r, unsigned) {
             for (std::size_t s = r.begin; s < r.end; ++s) {
+                if (!nearFast_[slotCell_[s]]) {
+                    normal_[s] = {0, 0, 0};
+                    continue;
+                }
                 Vec3f sum{0, 0, 0};
                 float abs = 0;
                 forNeighbours(sortedX_[s], [&](std::uint32_t, Vec3f d, float dist) {

@@ -13,6 +13,7 @@
 #include <minnaert/render/ParticleColors.h>
 #endif
 #if MN_HAVE_SURFACE
+#include <minnaert/surface/DiffuseParticles.h>
 #include <minnaert/surface/SurfaceExtractor.h>
 #endif
 #if MN_HAVE_SPH
@@ -28,6 +29,11 @@ struct FrameBuilder::Impl {
     std::unique_ptr<surface::SurfaceExtractor> extractor;
     surface::Mesh mesh;
     std::vector<std::uint8_t> liquid;
+    // Spray, foam and bubbles (surface.spray), stepped by the simulated time between builds.
+    std::unique_ptr<surface::DiffuseParticles> spray;
+    double sprayTime = -1;
+    std::vector<Vec3f> sprayPositions;
+    std::vector<float> sprayOpacity;
 #endif
 #if MN_HAVE_RENDER
     render::FrameInput input;
@@ -43,10 +49,67 @@ FrameBuilder::FrameBuilder(const Scene& scene) : impl_(std::make_unique<Impl>())
     if (scene.modules.surface.enabled)
         impl_->extractor = std::make_unique<surface::SurfaceExtractor>(
             surface::makeSettings(scene.modules.surface, scene.modules.sph.spacing));
+    if (scene.modules.surface.enabled && scene.modules.surface.spray.enabled)
+        impl_->spray = std::make_unique<surface::DiffuseParticles>(surface::makeDiffuseSettings(
+            scene.modules.surface.spray, scene.modules.sph.spacing, scene.modules.sph.gravity));
 #endif
 }
 
 FrameBuilder::~FrameBuilder() = default;
+
+void FrameBuilder::advanceSpray(SceneRunner& runner) {
+    lastStepMs_ = 0;
+#if MN_HAVE_SPH && MN_HAVE_SURFACE
+    Impl& m = *impl_;
+    if (!m.spray) return;
+    const auto t0 = std::chrono::steady_clock::now();
+    const sph::Simulation& sim = *runner.simulation();
+    const sph::ParticleView v = sim.view();
+    const double now = sim.time();
+    if (now < m.sprayTime) m.spray->clear();  // the run started over
+    const float dt = m.sprayTime < 0 ? 0.0f : float(std::min(now - m.sprayTime, 0.1));
+    m.sprayTime = now;
+    if (dt > 0) {
+        MN_TRACE_ZONE(runner.jobs().trace(), "spray.step");
+        m.liquid.resize(v.count);
+        for (std::size_t i = 0; i < v.count; ++i) m.liquid[i] = v.phase[i] == sph::kLiquid ? 1 : 0;
+        const sph::ContainerConfig& cc = sim.config().container;
+        const sph::RigidTransform pose = const_cast<sph::Simulation&>(sim).container().transform();
+        surface::DiffuseInput in;
+        in.positions = {v.position, v.count};
+        in.velocities = {v.velocity, v.count};
+        in.liquid = m.liquid;
+        // Inside the container's walls, above its floor, below twice its height.
+        in.inside = [&cc, pose](Vec3f x) {
+            const Vec3f l = pose.applyInverse(x);
+            const float top = 2.0f * (cc.shape == sph::ContainerShape::Box ? cc.size.y : cc.height);
+            if (l.y < 0 || l.y > top) return false;
+            if (cc.shape == sph::ContainerShape::Box)
+                return std::abs(l.x) < 0.5f * cc.size.x && std::abs(l.z) < 0.5f * cc.size.z;
+            return l.x * l.x + l.z * l.z < cc.radius * cc.radius;
+        };
+        m.spray->step(runner.jobs(), in, dt);
+    }
+    lastStepMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    sprayMs_ += lastStepMs_;
+#else
+    (void)runner;
+#endif
+}
+
+double FrameBuilder::takeSprayMs() {
+    const double ms = sprayMs_;
+    sprayMs_ = 0;
+    return ms;
+}
+
+std::size_t FrameBuilder::diffuseParticles() const {
+#if MN_HAVE_SURFACE
+    return impl_->spray ? impl_->spray->size() : 0;
+#else
+    return 0;
+#endif
+}
 
 std::size_t FrameBuilder::triangles() const {
 #if MN_HAVE_SURFACE
@@ -138,6 +201,33 @@ const render::FrameInput& FrameBuilder::build(SceneRunner& runner, render::ViewM
         surfaceCost_ = {es.binMs, es.fieldMeshMs, es.mergeMs, es.smoothMs};
         m.input.surface = render::makeMeshView(m.mesh);
     }
+    // Spray and foam, stepped to the simulation's time.
+    std::size_t diffuseBubbles = 0;
+    if (m.spray) {
+        const auto t0 = std::chrono::steady_clock::now();
+        advanceSpray(runner);
+        // Spray and foam as sprites (foam fades out over the last third of its life);
+        // the diffuse bubbles join the bubbles below.
+        m.sprayPositions.clear();
+        m.sprayOpacity.clear();
+        const auto kinds = m.spray->kinds();
+        for (std::size_t i = 0; i < kinds.size(); ++i) {
+            if (kinds[i] == surface::DiffuseKind::Bubble) {
+                ++diffuseBubbles;
+                continue;
+            }
+            m.sprayPositions.push_back(m.spray->positions()[i]);
+            m.sprayOpacity.push_back(kinds[i] == surface::DiffuseKind::Spray
+                                         ? 0.5f
+                                         : 0.8f * std::min(1.0f, 3.0f * m.spray->lifeFraction(i)));
+        }
+        m.input.spray.positions = m.sprayPositions;
+        m.input.spray.opacity = m.sprayOpacity;
+        m.input.spray.radius = float(m.scene->modules.surface.spray.radius);
+        m.input.spray.depthBias = m.scene->modules.sph.spacing;
+        buildSprayMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        sprayMs_ += buildSprayMs_ - lastStepMs_;
+    }
 #endif
     // Particles.
     if (view != render::ViewMode::Surface) {
@@ -169,6 +259,17 @@ const render::FrameInput& FrameBuilder::build(SceneRunner& runner, render::ViewM
         for (std::size_t i = 0; i < m.bubbleCenters.size(); ++i)
             m.bubbleCenters[i] = {c[3 * i], c[3 * i + 1], c[3 * i + 2]};
         m.bubbleRadii = runner.bubbles()->bubbleRadii();
+#if MN_HAVE_SURFACE
+        if (m.spray && diffuseBubbles > 0) {
+            const float r = float(m.scene->modules.surface.spray.radius);
+            const auto kinds = m.spray->kinds();
+            for (std::size_t i = 0; i < kinds.size(); ++i)
+                if (kinds[i] == surface::DiffuseKind::Bubble) {
+                    m.bubbleCenters.push_back(m.spray->positions()[i]);
+                    m.bubbleRadii.push_back(r);
+                }
+        }
+#endif
         m.input.bubbles.centers = m.bubbleCenters;
         m.input.bubbles.radii = m.bubbleRadii;
     }

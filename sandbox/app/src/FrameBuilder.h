@@ -2,7 +2,8 @@
 // What the render module draws for the runner's current state: the liquid
 // surface (surface module, sparse Marching Cubes of the liquid particles), the
 // particles coloured by phase / bubble / pressure / speed, the bubbles as
-// spheres and the container in its current pose. Owns the scratch that the
+// spheres, the diffuse spray/foam/bubbles (surface.spray) and the container in
+// its current pose. Owns the scratch that the
 // render module's FrameInput spans point into (valid until the next build()).
 #include <memory>
 #include <vector>
@@ -37,6 +38,15 @@ public:
     };
     SurfaceCost lastSurfaceCost() const { return surfaceCost_; }
     std::size_t triangles() const;
+    // Diffuse particles (spray, foam, bubbles: surface.spray) alive.
+    std::size_t diffuseParticles() const;
+    // Steps them to the simulation's time (build() does too; call it after every frame of
+    // the run so they follow the liquid between pictures).
+    void advanceSpray(SceneRunner& runner);
+    // Their cost [ms] since the last call (steps and gathering for the picture), and the
+    // part of it inside the last build().
+    double takeSprayMs();
+    double lastBuildSprayMs() const { return buildSprayMs_; }
 
 #if MN_HAVE_RENDER
     // Builds the frame for view (surface needs the surface module).
@@ -51,6 +61,7 @@ public:
 private:
     std::unique_ptr<Impl> impl_;
     double surfaceMs_ = 0;
+    double sprayMs_ = 0, buildSprayMs_ = 0, lastStepMs_ = 0;
     SurfaceCost surfaceCost_;
 };
 

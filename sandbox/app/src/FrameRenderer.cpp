@@ -60,12 +60,14 @@ public:
             cost_.add("surface.merge", s.mergeMs);
             cost_.add("surface.smooth", s.smoothMs);
         }
-        cost_.add("build", std::max(0.0, ms(t0, t1) - surface));
+        cost_.add("spray", builder_.takeSprayMs());
+        cost_.add("build", std::max(0.0, ms(t0, t1) - surface - builder_.lastBuildSprayMs()));
         cost_.add("render", ms(t1, t2));
         cost_.add("capture", ms(t2, t3));
         cost_.add("png", ms(t3, t4));
         cost_.endFrame();
     }
+    void advance(SceneRunner& runner) override { builder_.advanceSpray(runner); }
     const FrameCost& cost() const override { return cost_; }
 
 private:

@@ -20,7 +20,11 @@ public:
     static std::unique_ptr<FrameRenderer> createHeadless(const Scene& scene, std::string* why);
     // Renders the runner's current state and writes a PNG (throws OutputError).
     virtual void renderAndSave(SceneRunner& runner, const std::string& pngPath) = 0;
-    // Per-frame cost of the frames so far, by stage: surface (and its stages), build (the
+    // Called after every frame of the run: steps what the pictures carry from frame to frame
+    // (the diffuse spray), so it follows the liquid between the saved pictures.
+    virtual void advance(SceneRunner& runner) = 0;
+    // Per-frame cost of the frames so far, by stage: surface (and its stages), spray (its steps
+    // since the last picture), build (the
     // rest of the frame's input), render, capture (pixels read back), png.
     virtual const FrameCost& cost() const = 0;
 };

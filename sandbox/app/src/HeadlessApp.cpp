@@ -230,6 +230,7 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
             }
             if (traceFile && !traceFile->drain()) throw OutputError(traceFile->error());  // also after the frame systems
             const std::uint64_t done = f + 1;
+            if (renderer && done % pngEvery != 0) renderer->advance(*runner);
             if (renderer && done % pngEvery == 0) writePngFrame();
             if (pvd && done % snapEvery == 0) writeSnapshot();
             st.outputWall += seconds(Clock::now() - s1);

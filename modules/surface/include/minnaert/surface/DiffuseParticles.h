@@ -44,19 +44,19 @@ namespace mn::surface {
 //   radius         [m]    0.0015  drawn radius of one diffuse particle
 //   lifetime       [s]    1.5     mean foam lifetime (each in [0.5, 1.5] x this)
 //   drag           [1/s]  2       spray's linear air drag (0: ballistic)
-//   trappedAirRate [1/s]  400     k_ta, particles per second at full potential
-//   waveCrestRate  [1/s]  400     k_wc
-//   speedMin, speedMax [m/s] 1.0, 3.0   kinetic-energy potential 0 below, 1 above
+//   trappedAirRate [1/s]  1000    k_ta, particles per second at full potential
+//   waveCrestRate  [1/s]  1000    k_wc
+//   speedMin, speedMax [m/s] 0.5, 2.5   kinetic-energy potential 0 below, 1 above
 struct SprayConfig {
     bool enabled = true;
     int maxParticles = 20000;
     double radius = 0.0015;
     double lifetime = 1.5;
     double drag = 2.0;
-    double trappedAirRate = 400;
-    double waveCrestRate = 400;
-    double speedMin = 1.0;
-    double speedMax = 3.0;
+    double trappedAirRate = 1000;
+    double waveCrestRate = 1000;
+    double speedMin = 0.5;
+    double speedMax = 2.5;
 };
 // Reads "spray" inside the given (surface) section; finish() is called on it.
 SprayConfig readSprayConfig(ConfigReader& surfaceSection);
@@ -71,10 +71,10 @@ struct DiffuseSettings {
     float drag = 2.0f;                 // [1/s] spray: dv/dt = g - drag v
     float buoyancy = 2.0f;             // k_b: bubbles rise with -k_b g (Ihmsen eq. 10)
     float bubbleDrag = 0.5f;           // k_d: bubbles follow the liquid (eq. 10)
-    float trappedAirRate = 400, waveCrestRate = 400;  // [1/s] k_ta, k_wc (eq. 8)
-    float trappedAirMin = 2, trappedAirMax = 10;      // [m/s] I_ta clamp (eq. 2 units)
-    float waveCrestMin = 0.5f, waveCrestMax = 2;      // [1] I_wc clamp (edges of a sheet: 0.5-1.5)
-    float speedMin = 1, speedMax = 3;                 // [m/s] I_k: E/m = v^2/2 clamp
+    float trappedAirRate = 1000, waveCrestRate = 1000;  // [1/s] k_ta, k_wc (eq. 8)
+    float trappedAirMin = 1, trappedAirMax = 5;         // [m/s] I_ta clamp (eq. 2 units)
+    float waveCrestMin = 0.2f, waveCrestMax = 1;        // [1] I_wc clamp (edges of a sheet: 0.5-1.5)
+    float speedMin = 0.5f, speedMax = 2.5f;             // [m/s] I_k: E/m = v^2/2 clamp
     // Neighbour counts of the classes (of about 33 within h in bulk liquid, 20-22 at a flat
     // surface's top layer).
     int sprayBelow = 6, bubbleAbove = 24;
@@ -132,6 +132,8 @@ private:
     std::vector<std::uint32_t> sorted_;        // liquid particle per sorted slot
     std::vector<std::uint64_t> cells_;         // unique keys
     std::vector<std::uint32_t> cellBegin_;     // slot range per unique key (+1)
+    std::vector<std::uint32_t> slotCell_;      // unique key index per slot
+    std::vector<std::uint8_t> nearFast_;       // per unique key: a fast particle in it or next to it
     std::vector<Vec3f> sortedX_, sortedV_, normal_;
     std::vector<float> spawnCount_;
     std::vector<std::uint8_t> keep_;
