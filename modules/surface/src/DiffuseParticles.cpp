@@ -29,12 +29,6 @@ float clampPotential(float I, float lo, float hi) {
     return (std::min(I, hi) - std::min(I, lo)) / (hi - lo);
 }
 
-constexpr int kBias = 1 << 20;
-std::uint64_t cellKey(int x, int y, int z) {
-    return (std::uint64_t(std::uint32_t(x + kBias) & 0x1FFFFF) << 42) |
-           (std::uint64_t(std::uint32_t(y + kBias) & 0x1FFFFF) << 21) | std::uint64_t(std::uint32_t(z + kBias) & 0x1FFFFF);
-}
-
 }  // namespace
 
 SprayConfig readSprayConfig(ConfigReader& surfaceSection) {
@@ -120,63 +114,88 @@ void DiffuseParticles::step(JobSystem& jobs, const DiffuseInput& in, float dt) {
     if (in.velocities.size() != in.positions.size() || (!in.liquid.empty() && in.liquid.size() != in.positions.size()))
         throw std::invalid_argument("DiffuseParticles::step: positions, velocities (and liquid) differ in size");
     const DiffuseSettings& S = settings_;
-    const float h = 2.0f * S.spacing, invH = 1.0f / h, h2 = h * h;
+    const float h = 2.0f * S.spacing, h2 = h * h;
     ++stepIndex_;
     stats_.spawned = stats_.removed = 0;
 
-    // --- grid of the liquid particles (cell edge h), sorted by cell key ---
+    // --- grid of the liquid particles: dense cells over their bounds (edge >= h, widened
+    // if the bounds would need more than kMaxCells), counting-sorted in input order ---
     liquidIndex_.clear();
-    for (std::size_t i = 0; i < in.positions.size(); ++i)
-        if (in.liquid.empty() || in.liquid[i]) liquidIndex_.push_back(std::uint32_t(i));
-    const std::size_t n = liquidIndex_.size();
-    auto cellOf = [invH](Vec3f x, int& cx, int& cy, int& cz) {
-        cx = int(std::floor(x.x * invH));
-        cy = int(std::floor(x.y * invH));
-        cz = int(std::floor(x.z * invH));
-    };
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> order(n);
-    for (std::size_t k = 0; k < n; ++k) {
-        const Vec3f x = in.positions[liquidIndex_[k]];
+    Vec3f lo{0, 0, 0}, hi{0, 0, 0};
+    for (std::size_t i = 0; i < in.positions.size(); ++i) {
+        if (!in.liquid.empty() && !in.liquid[i]) continue;
+        const Vec3f x = in.positions[i];
         if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z))
-            throw std::invalid_argument("DiffuseParticles::step: liquid particle " + std::to_string(liquidIndex_[k]) +
+            throw std::invalid_argument("DiffuseParticles::step: liquid particle " + std::to_string(i) +
                                         " has a non-finite position");
-        int cx, cy, cz;
-        cellOf(x, cx, cy, cz);
-        order[k] = {cellKey(cx, cy, cz), liquidIndex_[k]};
+        if (liquidIndex_.empty()) lo = hi = x;
+        lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
+        hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
+        liquidIndex_.push_back(std::uint32_t(i));
     }
-    std::sort(order.begin(), order.end());
+    const std::size_t n = liquidIndex_.size();
+    constexpr double kMaxCells = 1 << 22;
+    float cell = h;
+    auto dims = [&](float c, int axis) {
+        const float e = axis == 0 ? hi.x - lo.x : axis == 1 ? hi.y - lo.y : hi.z - lo.z;
+        return int(std::min(1e6f, std::floor(e / c))) + 1;
+    };
+    while (double(dims(cell, 0)) * dims(cell, 1) * dims(cell, 2) > kMaxCells) cell *= 2;
+    const int gx = dims(cell, 0), gy = dims(cell, 1), gz = dims(cell, 2);
+    const float invCell = 1.0f / cell;
+    const std::size_t cellCount = std::size_t(gx) * gy * gz;
+    auto cellCoord = [&](Vec3f x, int& cx, int& cy, int& cz) {
+        cx = int(std::floor((x.x - lo.x) * invCell));
+        cy = int(std::floor((x.y - lo.y) * invCell));
+        cz = int(std::floor((x.z - lo.z) * invCell));
+    };
+    auto cellIndex = [&](int cx, int cy, int cz) { return (std::size_t(cz) * gy + std::size_t(cy)) * gx + std::size_t(cx); };
+    cellBegin_.assign(cellCount + 1, 0);
+    slotCell_.resize(n);  // first: each liquid particle's cell, in input order
+    for (std::size_t k = 0; k < n; ++k) {
+        int cx, cy, cz;
+        cellCoord(in.positions[liquidIndex_[k]], cx, cy, cz);
+        cx = std::clamp(cx, 0, gx - 1), cy = std::clamp(cy, 0, gy - 1), cz = std::clamp(cz, 0, gz - 1);
+        slotCell_[k] = std::uint32_t(cellIndex(cx, cy, cz));
+        ++cellBegin_[slotCell_[k] + 1];
+    }
+    for (std::size_t c = 0; c < cellCount; ++c) cellBegin_[c + 1] += cellBegin_[c];
     sortedX_.resize(n);
     sortedV_.resize(n);
-    cells_.clear();
-    cellBegin_.clear();
-    slotCell_.resize(n);
-    for (std::size_t k = 0; k < n; ++k) {
-        sortedX_[k] = in.positions[order[k].second];
-        sortedV_[k] = in.velocities[order[k].second];
-        if (cells_.empty() || cells_.back() != order[k].first) {
-            cells_.push_back(order[k].first);
-            cellBegin_.push_back(std::uint32_t(k));
+    sorted_.resize(n);
+    {
+        std::vector<std::uint32_t>& fill = cellFill_;
+        fill.assign(cellBegin_.begin(), cellBegin_.end() - 1);
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::uint32_t slot = fill[slotCell_[k]]++;
+            sorted_[slot] = std::uint32_t(k);
         }
-        slotCell_[k] = std::uint32_t(cells_.size() - 1);
+        std::vector<std::uint32_t> cellOfSlot(n);
+        for (std::size_t slot = 0; slot < n; ++slot) {
+            const std::uint32_t k = sorted_[slot];
+            sortedX_[slot] = in.positions[liquidIndex_[k]];
+            sortedV_[slot] = in.velocities[liquidIndex_[k]];
+            cellOfSlot[slot] = slotCell_[k];
+        }
+        slotCell_.swap(cellOfSlot);  // now: each slot's cell
     }
-    cellBegin_.push_back(std::uint32_t(n));
-    // f(slot) for every liquid particle within h of x, in a fixed order.
+    // f(slot, x - x_slot, distance) for every liquid particle within h of x, in a fixed order.
     auto forNeighbours = [&](Vec3f x, auto&& f) {
         int cx, cy, cz;
-        cellOf(x, cx, cy, cz);
-        for (int dx = -1; dx <= 1; ++dx)
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dz = -1; dz <= 1; ++dz) {
-                    const std::uint64_t key = cellKey(cx + dx, cy + dy, cz + dz);
-                    const auto it = std::lower_bound(cells_.begin(), cells_.end(), key);
-                    if (it == cells_.end() || *it != key) continue;
-                    const std::size_t c = std::size_t(it - cells_.begin());
-                    for (std::uint32_t s = cellBegin_[c]; s < cellBegin_[c + 1]; ++s) {
-                        const Vec3f d = x - sortedX_[s];
-                        const float r2 = dot(d, d);
-                        if (r2 < h2) f(s, d, std::sqrt(r2));
-                    }
+        cellCoord(x, cx, cy, cz);
+        const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, gx - 1);
+        const int y0 = std::max(cy - 1, 0), y1 = std::min(cy + 1, gy - 1);
+        const int z0 = std::max(cz - 1, 0), z1 = std::min(cz + 1, gz - 1);
+        for (int z = z0; z <= z1; ++z)
+            for (int y = y0; y <= y1; ++y) {
+                // The row's cells x0..x1 hold consecutive slots.
+                const std::uint32_t b = cellBegin_[cellIndex(x0, y, z)], e = cellBegin_[cellIndex(x1, y, z) + 1];
+                for (std::uint32_t s = b; s < e; ++s) {
+                    const Vec3f d = x - sortedX_[s];
+                    const float r2 = dot(d, d);
+                    if (r2 < h2) f(s, d, std::sqrt(r2));
                 }
+            }
     };
     const std::size_t grain = 256;
 
@@ -256,20 +275,17 @@ void DiffuseParticles::step(JobSystem& jobs, const DiffuseInput& in, float dt) {
     const float vMin2 = S.speedMin * S.speedMin;
     // Only particles faster than speedMin spawn (I_k = 0 below it): normals are needed in
     // the cells next to theirs only.
-    nearFast_.assign(cells_.size(), 0);
+    nearFast_.assign(cellCount, 0);
     bool anyFast = false;
     for (std::size_t s = 0; s < n; ++s) {
         if (!(dot(sortedV_[s], sortedV_[s]) > vMin2)) continue;
         anyFast = true;
-        const std::uint64_t key = cells_[slotCell_[s]];
-        const int cx = int((key >> 42) & 0x1FFFFF) - kBias, cy = int((key >> 21) & 0x1FFFFF) - kBias,
-                  cz = int(key & 0x1FFFFF) - kBias;
-        for (int dx = -1; dx <= 1; ++dx)
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dz = -1; dz <= 1; ++dz) {
-                    const auto it = std::lower_bound(cells_.begin(), cells_.end(), cellKey(cx + dx, cy + dy, cz + dz));
-                    if (it != cells_.end() && *it == cellKey(cx + dx, cy + dy, cz + dz)) nearFast_[std::size_t(it - cells_.begin())] = 1;
-                }
+        const std::size_t c = slotCell_[s];
+        const int cx = int(c % std::size_t(gx)), cy = int((c / std::size_t(gx)) % std::size_t(gy)),
+                  cz = int(c / (std::size_t(gx) * gy));
+        for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, gz - 1); ++z)
+            for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, gy - 1); ++y)
+                for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, gx - 1); ++x) nearFast_[cellIndex(x, y, z)] = 1;
     }
     if (anyFast && w < S.maxParticles && (S.trappedAirRate > 0 || S.waveCrestRate > 0)) {
         // Surface normals n_i = sum (x_i - x_j) W / |.|, kept where the neighbours are lopsided

@@ -128,12 +128,11 @@ private:
     std::vector<float> life_, lifetime0_;
     // scratch
     std::vector<std::uint32_t> liquidIndex_;  // liquid particles' indices into the input
-    std::vector<std::uint64_t> cellKey_;       // sorted, one per liquid particle
-    std::vector<std::uint32_t> sorted_;        // liquid particle per sorted slot
-    std::vector<std::uint64_t> cells_;         // unique keys
-    std::vector<std::uint32_t> cellBegin_;     // slot range per unique key (+1)
-    std::vector<std::uint32_t> slotCell_;      // unique key index per slot
-    std::vector<std::uint8_t> nearFast_;       // per unique key: a fast particle in it or next to it
+    std::vector<std::uint32_t> sorted_;        // liquid particle (index into liquidIndex_) per slot
+    std::vector<std::uint32_t> cellBegin_;     // slot range per grid cell (+1)
+    std::vector<std::uint32_t> cellFill_;
+    std::vector<std::uint32_t> slotCell_;      // grid cell per slot
+    std::vector<std::uint8_t> nearFast_;       // per grid cell: a fast particle in it or next to it
     std::vector<Vec3f> sortedX_, sortedV_, normal_;
     std::vector<float> spawnCount_;
     std::vector<std::uint8_t> keep_;
