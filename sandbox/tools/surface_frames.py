@@ -5,8 +5,11 @@ For each scene in scenes/, runs the sandbox headless twice to the same simulated
 with the surface as Marching Cubes makes it ("surface": {"smoothing": 0}) and once as
 shipped (smoothed, docs/SURFACE.md), and writes the two last frames side by side to
 docs/render/<scene>.png. Same frames, same camera, only the smoothing differs.
+With --spray the pair is without and with the diffuse spray and foam
+("surface": {"spray": {"enabled": false}} against as shipped), written to
+docs/render/<scene>_spray.png.
 
-  python3 sandbox/tools/surface_frames.py [--build build] [--out docs/render] [--scene NAME]...
+  python3 sandbox/tools/surface_frames.py [--build build] [--out docs/render] [--scene NAME]... [--spray]
 
 The time of each scene's frame is in TIMES (a moment after the first splash).
 """
@@ -34,6 +37,8 @@ TIMES = {
     "dam_break_reference": 0.6,
     "resting_tank": 0.5,
 }
+# With --spray: the moment of the splash.
+SPRAY_TIMES = {"drop_into_pool": 0.7}
 WIDTH, HEIGHT = 640, 360
 
 
@@ -54,6 +59,7 @@ def main():
     p.add_argument("--build", default=os.path.join(root, "build"))
     p.add_argument("--out", default=os.path.join(root, "docs", "render"))
     p.add_argument("--scene", action="append", help="scene name (default: all in TIMES)")
+    p.add_argument("--spray", action="store_true", help="compare without and with spray instead of smoothing")
     a = p.parse_args()
     exe = os.path.join(a.build, "sandbox", "app", "minnaert-sandbox")
     if not os.access(exe, os.X_OK):
@@ -63,22 +69,26 @@ def main():
         src = os.path.join(root, "scenes", name + ".json")
         with open(src) as f:
             scene = json.load(f)
-        t = TIMES.get(name, 0.5)
+        t = (SPRAY_TIMES if a.spray else TIMES).get(name, TIMES.get(name, 0.5))
         with tempfile.TemporaryDirectory() as tmp:
             raw = dict(scene)
-            raw["surface"] = dict(scene.get("surface", {}), smoothing=0)
+            if a.spray:
+                raw["surface"] = dict(scene.get("surface", {}), spray={"enabled": False})
+            else:
+                raw["surface"] = dict(scene.get("surface", {}), smoothing=0)
             raw_path = os.path.join(tmp, name + ".json")
             with open(raw_path, "w") as f:
                 json.dump(raw, f)
             before = mpimg.imread(render(exe, raw_path, t, os.path.join(tmp, "before")))
             after = mpimg.imread(render(exe, src, t, os.path.join(tmp, "after")))
         fig, axes = plt.subplots(1, 2, figsize=(2 * WIDTH / 100, HEIGHT / 100 + 0.35), dpi=100)
-        for ax, img, title in ((axes[0], before, "Marching Cubes"), (axes[1], after, "smoothed (as shipped)")):
+        titles = ("no spray", "spray and foam (as shipped)") if a.spray else ("Marching Cubes", "smoothed (as shipped)")
+        for ax, img, title in ((axes[0], before, titles[0]), (axes[1], after, titles[1])):
             ax.imshow(img)
             ax.set_title(f"{name}, t = {t} s: {title}", fontsize=9)
             ax.axis("off")
         fig.subplots_adjust(left=0, right=1, bottom=0, top=0.93, wspace=0.01)
-        path = os.path.join(a.out, name + ".png")
+        path = os.path.join(a.out, name + ("_spray" if a.spray else "") + ".png")
         fig.savefig(path)
         plt.close(fig)
         print(f"wrote {path}")
