@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
@@ -144,6 +145,36 @@ TEST_CASE("every shipped scene runs headless briefly and writes valid files") {
         if (heardBeforeEnd) CHECK(c.wav.peak > 0);
     }
 }
+
+#if MN_HAVE_RENDER && MN_HAVE_SURFACE
+TEST_CASE("the drop's splash makes spray and foam; surface.spray.enabled false makes none") {
+    // drop_into_pool to just after the impact (the drop touches the pool at about 0.6 s).
+    const std::string scene = kScenes + "/drop_into_pool.json";
+    nlohmann::json off = nlohmann::json::parse(std::ifstream(scene));
+    off["surface"]["spray"]["enabled"] = false;
+    const std::string offPath = testOutDir("spray_off_scene") + "/drop_into_pool.json";
+    std::ofstream(offPath) << off.dump();
+    std::map<std::string, std::uint64_t> diffuse;
+    for (const std::string& s : {scene, offPath}) {
+        const std::string dir = testOutDir(s == scene ? "spray_on" : "spray_off");
+        const ChildResult r = runSandbox({s, "--headless", "--quiet", "--duration", "0.8", "--frames-every", "0.4",
+                                          "--snapshots-every", "0", "--width", "160", "--height", "96", "--no-mp4",
+                                          "--no-audio", "--out", dir},
+                                         150);
+        INFO(r.err);
+        REQUIRE(r.exitCode == 0);
+        const nlohmann::json m = nlohmann::json::parse(std::ifstream(dir + "/metrics.json"));
+        diffuse[s == scene ? "on" : "off"] = m["counts"]["diffuse"].get<std::uint64_t>();
+        bool hasStage = false;
+        for (const auto& st : m["frameCost"]["stages"]) hasStage = hasStage || st["name"] == "spray";
+        CHECK(hasStage);
+    }
+    MESSAGE("diffuse particles at 0.8 s: " << diffuse["on"]);
+    CHECK(diffuse["on"] > 50);
+    CHECK(diffuse["on"] <= 20000);  // the default cap
+    CHECK(diffuse["off"] == 0);
+}
+#endif
 
 TEST_CASE("the default scene shows drops, bubbles and sound") {
     const std::string dir = testOutDir("default_sound");

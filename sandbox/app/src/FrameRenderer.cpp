@@ -68,6 +68,7 @@ public:
         cost_.endFrame();
     }
     void advance(SceneRunner& runner) override { builder_.advanceSpray(runner); }
+    std::size_t diffuseParticles() const override { return builder_.diffuseParticles(); }
     const FrameCost& cost() const override { return cost_; }
 
 private:

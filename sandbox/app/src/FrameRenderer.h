@@ -23,6 +23,8 @@ public:
     // Called after every frame of the run: steps what the pictures carry from frame to frame
     // (the diffuse spray), so it follows the liquid between the saved pictures.
     virtual void advance(SceneRunner& runner) = 0;
+    // Diffuse spray, foam and bubble particles alive (surface.spray).
+    virtual std::size_t diffuseParticles() const = 0;
     // Per-frame cost of the frames so far, by stage: surface (and its stages), spray (its steps
     // since the last picture), build (the
     // rest of the frame's input), render, capture (pixels read back), png.

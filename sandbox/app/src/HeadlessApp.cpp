@@ -283,7 +283,9 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
         }
     }
     FrameCost frameCost;
-    if (renderer) frameCost = renderer->cost();
+    std::size_t diffuse = 0;
+    const bool drew = renderer != nullptr;
+    if (renderer) frameCost = renderer->cost(), diffuse = renderer->diffuseParticles();
     renderer.reset();
 
     const double simTime = runner->time();
@@ -346,6 +348,7 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
         m["systems"] = timingsToJson(runner->engine().timings());
         if (frameCost.frames() > 0) m["frameCost"] = frameCost.json();
         m["counts"] = runner->statsJson();
+        if (drew) m["counts"]["diffuse"] = diffuse;
         m["audio"] = runner->audio().description();
         m["estimate"] = {{"particles", scene.estimate.total()}, {"bytes", scene.estimate.bytes}};
         m["outputs"] = {{"dir", oc.dir},
