@@ -333,7 +333,7 @@ void DiffuseParticles::step(JobSystem& jobs, const DiffuseInput& in, float dt) {
                     const Vec3f nj = normal_[j];
                     if (surface && dot(nj, nj) > 0 && dot(dHat, ni) > 0)  // x_ji . n_i < 0: convex (eq. 5)
                         kappa += (1.0f - dot(ni, nj)) * wgt;              // eq. 4
-                }); 
+                });
                 const float Ita = clampPotential(vdiff, S.trappedAirMin, S.trappedAirMax);
                 const float crest = surface && dot(vHat, ni) >= 0.6f ? kappa : 0.0f;  // eq. 6
                 const float Iwc = clampPotential(crest, S.waveCrestMin, S.waveCrestMax);
