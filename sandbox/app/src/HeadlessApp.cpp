@@ -230,6 +230,7 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
             }
             if (traceFile && !traceFile->drain()) throw OutputError(traceFile->error());  // also after the frame systems
             const std::uint64_t done = f + 1;
+            if (renderer && done % pngEvery != 0) renderer->advance(*runner);
             if (renderer && done % pngEvery == 0) writePngFrame();
             if (pvd && done % snapEvery == 0) writeSnapshot();
             st.outputWall += seconds(Clock::now() - s1);
@@ -282,7 +283,9 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
         }
     }
     FrameCost frameCost;
-    if (renderer) frameCost = renderer->cost();
+    std::size_t diffuse = 0;
+    const bool drew = renderer != nullptr;
+    if (renderer) frameCost = renderer->cost(), diffuse = renderer->diffuseParticles();
     renderer.reset();
 
     const double simTime = runner->time();
@@ -345,6 +348,7 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
         m["systems"] = timingsToJson(runner->engine().timings());
         if (frameCost.frames() > 0) m["frameCost"] = frameCost.json();
         m["counts"] = runner->statsJson();
+        if (drew) m["counts"]["diffuse"] = diffuse;
         m["audio"] = runner->audio().description();
         m["estimate"] = {{"particles", scene.estimate.total()}, {"bytes", scene.estimate.bytes}};
         m["outputs"] = {{"dir", oc.dir},
