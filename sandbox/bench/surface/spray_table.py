@@ -7,9 +7,11 @@
 Block: <!-- BEGIN spray_bench --> ... <!-- END spray_bench -->, one row per case and diffuse
 count, the 1- and 2-thread step times side by side.
 """
-import argparse
-import csv
+import os
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+from docblock import table_main  # noqa: E402
 
 
 def table(rows):
@@ -29,22 +31,7 @@ def table(rows):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--csv", default="docs/bench/spray.csv")
-    p.add_argument("--doc", default="docs/RENDER.md")
-    a = p.parse_args()
-    with open(a.csv) as f:
-        rows = list(csv.DictReader(f))
-    with open(a.doc) as f:
-        doc = f.read()
-    begin, end = "<!-- BEGIN spray_bench -->\n", "<!-- END spray_bench -->"
-    b, e = doc.find(begin), doc.find(end)
-    if b < 0 or e < 0:
-        sys.exit("spray_table.py: no block spray_bench in the document")
-    doc = doc[:b + len(begin)] + table(rows) + "\n" + doc[e:]
-    with open(a.doc, "w") as f:
-        f.write(doc)
-    print(f"rewrote the spray benchmark table of {a.doc}")
+    table_main(__doc__, "spray_bench", "docs/bench/spray.csv", "docs/RENDER.md", table, "spray benchmark")
 
 
 if __name__ == "__main__":
