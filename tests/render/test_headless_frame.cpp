@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -386,4 +387,36 @@ TEST_CASE("PNG writer: a bottom-up framebuffer decodes top row first; bad buffer
         CHECK(std::string(e.what()).find(dir) != std::string::npos);
     }
     CHECK_FALSE(std::filesystem::exists(dir + ".tmp"));
+}
+
+TEST_CASE("PNG writer: an opaque frame is written as RGB, a translucent one as RGBA, both read back exactly") {
+    const int w = 7, h = 5;
+    std::vector<std::uint8_t> rgba(std::size_t(w * h * 4));
+    for (std::size_t i = 0; i < rgba.size(); ++i) rgba[i] = std::uint8_t((i * 37 + 11) % 256);
+    for (std::size_t p = 0; p < std::size_t(w * h); ++p) rgba[4 * p + 3] = 255;
+    // The colour type is byte 25 of a PNG (in IHDR): 2 RGB, 6 RGBA.
+    auto colourType = [](const std::string& path) {
+        std::ifstream in(path, std::ios::binary);
+        char head[26] = {};
+        in.read(head, sizeof head);
+        return int(static_cast<unsigned char>(head[25]));
+    };
+    auto same = [&](const Image& back) {
+        REQUIRE(back.width == w);
+        REQUIRE(back.height == h);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                for (int c = 0; c < 4; ++c)
+                    if (back.pixel(x, y)[c] != rgba[std::size_t(4 * (y * w + x) + c)]) return false;
+        return true;
+    };
+    const std::string opaque = test::testOutputPath("png/opaque.png");
+    writePng(opaque, w, h, rgba, false);
+    CHECK(colourType(opaque) == 2);
+    CHECK(same(readPng(opaque)));
+    rgba[4 * 3 + 3] = 150;  // one translucent pixel
+    const std::string translucent = test::testOutputPath("png/translucent.png");
+    writePng(translucent, w, h, rgba, false);
+    CHECK(colourType(translucent) == 6);
+    CHECK(same(readPng(translucent)));
 }
