@@ -289,6 +289,8 @@ private:
             ui_.frameMs = std::chrono::duration<double, std::milli>(t1 - t0).count();
             ui_.renderMs = std::chrono::duration<double, std::milli>(t2 - t1).count();
             ui_.surfaceMs = builder_->lastSurfaceMs();
+            ui_.sprayMs = builder_->takeSprayMs();
+            ui_.sprayParticles = builder_->diffuseParticles();
             ui_.bubblesMs = runner_->bubbles() ? runner_->bubbles()->lastMs() : 0;
             fpsAccum += std::chrono::duration<double>(now - last).count();
             last = now;

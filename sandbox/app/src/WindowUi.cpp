@@ -134,8 +134,8 @@ void drawUi(UiState& ui, SceneRunner& runner) {
                         static_cast<unsigned long long>(live.lateCallbacks),
                         static_cast<unsigned long long>(live.late), 1e3 * live.latencyP99);
         ImGui::Separator();
-        ImGui::Text("frame %.2f ms: surface %.2f, render %.2f, bubbles %.2f", ui.frameMs, ui.surfaceMs,
-                    ui.renderMs, ui.bubblesMs);
+        ImGui::Text("frame %.2f ms: surface %.2f, spray %.2f (%zu particles), render %.2f, bubbles %.2f", ui.frameMs,
+                    ui.surfaceMs, ui.sprayMs, ui.sprayParticles, ui.renderMs, ui.bubblesMs);
         if (ImGui::BeginTable("systems", 2, ImGuiTableFlags_SizingStretchProp)) {
             for (const StepTimings::Entry& e : runner.engine().timings().entries()) {
                 ImGui::TableNextRow();

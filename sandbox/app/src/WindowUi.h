@@ -37,6 +37,8 @@ struct UiState {
 
     // Figures (filled by the app every frame).
     double fps = 0, simPerReal = 0, frameMs = 0, surfaceMs = 0, renderMs = 0, bubblesMs = 0;
+    double sprayMs = 0;              // diffuse particles: steps and gathering since the last frame
+    std::size_t sprayParticles = 0;  // alive
     std::string audioDevice;
 };
 
