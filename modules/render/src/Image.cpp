@@ -24,12 +24,13 @@ struct PngSink {
 
 void pngWrite(png_structp png, png_bytep data, png_size_t size) {
     auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
+    bool failed = false;
     try {
         sink->out->insert(sink->out->end(), reinterpret_cast<const char*>(data), reinterpret_cast<const char*>(data) + size);
-    } catch (const std::exception& e) {
-        *sink->error = e.what();
-        png_error(png, "out of memory");
+    } catch (const std::exception&) {
+        failed = true;  // (libpng's error jump is taken outside the handler)
     }
+    if (failed) png_error(png, "out of memory for the encoded PNG");
 }
 void pngFlush(png_structp) {}
 void pngFail(png_structp png, png_const_charp message) {
