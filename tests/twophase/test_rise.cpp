@@ -49,9 +49,7 @@ TEST_CASE("a resolved bubble rises at 55-110 % of the spherical-cap terminal spe
     const double speed = 0.10 / (t1 - t0);
     MESSAGE("bubble of " << n0 << " air particles, d_e " << de * 100 << " cm: rises at " << speed
                          << " m/s; Davies & Taylor 0.711 sqrt(g d_e) = " << reference << " m/s");
-    // Measured 0.33 m/s (0.61) against 0.545 m/s: the XSPH smoothing that keeps still water
-    // still (liquid.xsph 0.05) is a particle-scale viscosity, and the bubble's Reynolds
-    // number in it is tens, not tens of thousands (docs/TWOPHASE.md).
+    // Measured 0.375 m/s (0.69) against 0.545 m/s; what holds it back: docs/TWOPHASE.md.
     CHECK(speed > 0.55 * reference);
     CHECK(speed < 1.1 * reference);
 }
