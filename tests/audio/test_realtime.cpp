@@ -97,6 +97,17 @@ Trace::Config smallTrace() {
     t.eventsPerThread = 1 << 12;
     return t;
 }
+
+// Pushes 30 tones 5 ms apart into a running output's stream, then waits (up to 3 s) until
+// its callback has run `callbacks` times.
+void feedTones(AudioStream& stream, std::uint64_t callbacks) {
+    for (int i = 0; i < 30; ++i) {
+        stream.push(tone(0.005 * i, 300.0f + 30 * i, 50.0f, 0.3f));
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    for (int i = 0; i < 300 && stream.stats().callbacks < callbacks; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+}
 }  // namespace
 
 TEST_CASE("audio.realtime: render never allocates or locks, with events, steals, listener moves, recording and a trace") {
@@ -150,12 +161,7 @@ TEST_CASE("audio.realtime: the SDL callback (dummy driver) never allocates or lo
     const auto allocBefore = gCallbackAllocations.load();
     const auto locksBefore = gCallbackLocks.load();
     out.start();
-    for (int i = 0; i < 30; ++i) {
-        stream.push(tone(0.005 * i, 300.0f + 30 * i, 50.0f, 0.3f));
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    for (int i = 0; i < 300 && stream.stats().callbacks < 20; ++i)
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    feedTones(stream, 20);
     out.stop();
     CHECK(stream.stats().callbacks >= 20);
     CHECK(gCallbackAllocations.load() == allocBefore);
@@ -172,12 +178,7 @@ TEST_CASE("audio.realtime: the paced device's thread never allocates or locks in
     const auto allocBefore = gCallbackAllocations.load();
     const auto locksBefore = gCallbackLocks.load();
     out.start();
-    for (int i = 0; i < 30; ++i) {
-        stream.push(tone(0.005 * i, 300.0f + 30 * i, 50.0f, 0.3f));
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    for (int i = 0; i < 300 && stream.stats().callbacks < 40; ++i)
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    feedTones(stream, 40);
     out.stop();
     CHECK(stream.stats().callbacks >= 40);
     CHECK(stream.stats().mixer.started == 30);
