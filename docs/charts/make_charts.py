@@ -512,7 +512,6 @@ def page_tables(d):
     t = {}
     if d.get("machine"):
         m = {r["key"]: r["value"] for r in d["machine"]}
-        # (the run's date stays in docs/bench/machine.csv, not on the page)
         t["machine"] = (f"Last run: {m.get('configuration', '?')} configuration "
                         f"({m.get('parts', '?')}), on {m.get('cpu', '?')} with "
                         f"{fmt(m.get('hardware threads', '?'))} hardware threads; bench_sweep took "

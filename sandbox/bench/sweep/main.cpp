@@ -7,7 +7,6 @@
 // how in DIR/machine.csv (DIR/machine_<cases>.csv for a run of some --scenes)
 // (default DIR out/bench; --csv PATH sets the main sweep table's path).
 #include <chrono>
-#include <ctime>
 #include <fstream>
 #include <thread>
 #include <cstdio>
@@ -40,13 +39,9 @@ mn::bench::CsvTable machineTable(const mn::bench::SweepOptions& o, const std::st
             cpu = line.substr(line.find(':') + 2);
             break;
         }
-    const std::time_t now = std::time(nullptr);
-    char date[32];
-    std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
     mn::bench::CsvTable t({"key", "value"});
     t.addRow({std::string("cpu"), cpu});
     t.addRow({std::string("hardware threads"), double(std::thread::hardware_concurrency())});
-    t.addRow({std::string("date"), std::string(date)});
     t.addRow({std::string("configuration"), std::string(o.quick ? "--quick" : "default")});
     t.addRow({std::string("parts"), parts});
     t.addRow({std::string("scaling up to particles"), double(o.quick ? 10000 : o.maxParticles)});
