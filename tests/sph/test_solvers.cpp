@@ -421,3 +421,46 @@ TEST_CASE("SphModule runs the same step as Simulation through the engine's job g
     CHECK(s.diagnostics().kineticEnergy == direct.diagnostics().kineticEnergy);
     CHECK(engine.world().table("particles").size() == s.particleCount());
 }
+
+TEST_CASE("Chebyshev acceleration: a collapsing column meets the same tolerances in fewer updates") {
+    // solver.chebyshevRho (Wang 2015) against plain relaxed Jacobi (chebyshevRho 0) on a
+    // column released in a box: every step within the density tolerance, the same flow
+    // (kinetic energy, front), and at least a quarter fewer divergence updates. Measured over
+    // 0.15 s: 4.9 -> 2.7 divergence and 7.0 -> 3.4 density updates a step, KE within 0.4 %.
+    auto run = [](float rho) {
+        const std::string json = std::string(R"({
+          "spacing": 0.02, "kernel": "cubic",
+          "solver": { "method": "dfsph", "tolerance": 0.001, "chebyshevRho": )") + std::to_string(rho) + R"( },
+          "timeStep": { "max": 0.004 },
+          "container": { "shape": "box", "size": [0.6, 0.4, 0.2] },
+          "fluid": [ { "shape": "box", "min": [-0.3, 0, -0.1], "max": [-0.1, 0.3, 0.1] } ]
+        })";
+        SceneConfig cfg = test::sceneFromJson(json);
+        Simulation sim(cfg);
+        TbbJobSystem jobs(2);
+        sim.initialize(jobs);
+        struct Out { double ke = 0, front = -1; std::uint64_t divergence = 0, density = 0, steps = 0; float worst = 0; };
+        Out o;
+        while (sim.time() < 0.15 - 1e-6) {
+            sim.stepAdaptive(jobs, float(0.15 - sim.time()));
+            o.worst = std::max(o.worst, sim.diagnostics().solverDensityError);
+        }
+        const ParticleView P = sim.view();
+        for (std::size_t i = 0; i < P.count; ++i) o.front = std::max(o.front, double(P.position[i].x));
+        o.ke = sim.diagnostics().kineticEnergy;
+        o.divergence = sim.diagnostics().divergenceIterationsTotal;
+        o.density = sim.diagnostics().solverIterationsTotal;
+        o.steps = sim.diagnostics().step;
+        return o;
+    };
+    const auto jacobi = run(0.0f), chebyshev = run(0.9f);
+    MESSAGE("Jacobi: " << jacobi.divergence << " divergence + " << jacobi.density << " density updates in "
+                       << jacobi.steps << " steps, KE " << jacobi.ke << " J, front " << jacobi.front
+                       << " m; Chebyshev: " << chebyshev.divergence << " + " << chebyshev.density << " in "
+                       << chebyshev.steps << " steps, KE " << chebyshev.ke << " J, front " << chebyshev.front << " m");
+    CHECK(jacobi.worst <= 0.001f * 1.0001f);
+    CHECK(chebyshev.worst <= 0.001f * 1.0001f);
+    CHECK(chebyshev.ke == doctest::Approx(jacobi.ke).epsilon(0.05));
+    CHECK(chebyshev.front == doctest::Approx(jacobi.front).epsilon(0.03));
+    CHECK(double(chebyshev.divergence) / double(chebyshev.steps) <= 0.75 * double(jacobi.divergence) / double(jacobi.steps));
+}

@@ -36,6 +36,7 @@ SolverConfig readSolver(ConfigReader r) {
     s.minIterations = r.integer("minIterations", s.minIterations, {.min = 0, .max = 1000});
     s.maxIterations = r.integer("maxIterations", s.maxIterations, {.min = 1, .max = 10000});
     s.relaxation = float(r.number("relaxation", s.relaxation, {.min = 0.05, .max = 1.0}));
+    s.chebyshevRho = float(r.number("chebyshevRho", s.chebyshevRho, {.min = 0.0, .max = 0.999}));
     s.divergenceSolve = r.boolean("divergenceSolve", s.divergenceSolve);
     s.warmStart = r.boolean("warmStart", s.warmStart);
     s.warmStartScale = float(r.number("warmStartScale", s.warmStartScale, {.min = 0.0, .max = 1.0}));

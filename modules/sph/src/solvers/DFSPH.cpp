@@ -250,6 +250,17 @@ private:
         const double errNorm = n ? 1.0 / double(n) : 0.0;
         inc_.resize(n);
         if (walls) incB_.assign(walls_.size(), 0.0f);
+        // Chebyshev semi-iteration on top of the relaxed Jacobi step (Wang 2015, "A
+        // Chebyshev semi-iterative approach for accelerating projective and position-based
+        // dynamics", eq. 12): update k applies w_k inc + (w_k - 1) prev, with w_1 = 1,
+        // w_2 = 2 / (2 - rho^2), w_k+1 = 4 / (4 - rho^2 w_k); still projected (lambda >= 0).
+        const float rho2 = config_.chebyshevRho * config_.chebyshevRho;
+        const bool chebyshev = rho2 > 0.0f;
+        if (chebyshev) {
+            prev_.assign(n, 0.0f);
+            if (walls) prevB_.assign(walls_.size(), 0.0f);
+        }
+        float w = 1.0f;
 
         // Warm start: the last step's multipliers. The constant-density solve keeps
         // warmStartScale of them, and only where the particle is predicted to compress (as
@@ -283,6 +294,7 @@ private:
         int it = 0;
         float err = 0;
         for (;;) {
+            if (chebyshev) w = it == 0 ? 1.0f : it == 1 ? 2.0f / (2.0f - rho2) : 4.0f / (4.0f - rho2 * w);
             const Sums e = parallelReduce(
                 ctx.jobs, "sph.dfsph.rate", rows, 512, Sums{}, partials_,
                 [&](IndexRange r) {
@@ -298,7 +310,12 @@ private:
                                 res = full_[k] ? dt * rate : 0.0f;
                                 inc = full_[k] ? omega * res * invD_[k] * invDt2 : -lam[k];
                             }
-                            inc_[k] = std::max(inc, -lam[k]);
+                            if (chebyshev) {
+                                inc = w * inc + (w - 1.0f) * prev_[k];
+                                inc_[k] = prev_[k] = std::max(inc, -lam[k]);
+                            } else {
+                                inc_[k] = std::max(inc, -lam[k]);
+                            }
                             const float ei = std::max(res, 0.0f) * errScale;
                             l.err += double(ei);
                             // Per-particle bound: maxErrorFactor times the tolerance, or a share of
@@ -311,7 +328,12 @@ private:
                             const float rate = walls_.rate(ctx, a, P.velocity, true);
                             if (density) inc = omega * (walls_.number(b) + dt * rate - restNumber_) * walls_.inverseDiagonal(b) * invDt2;
                             else inc = walls_.full(b) ? omega * dt * rate * walls_.inverseDiagonal(b) * invDt2 : -lamB[b];
-                            incB_[b] = std::max(inc, -lamB[b]);
+                            if (chebyshev) {
+                                inc = w * inc + (w - 1.0f) * prevB_[b];
+                                incB_[b] = prevB_[b] = std::max(inc, -lamB[b]);
+                            } else {
+                                incB_[b] = std::max(inc, -lamB[b]);
+                            }
                         }
                     }
                     return l;
@@ -601,7 +623,7 @@ private:
     std::vector<float> wallRate_;
     std::vector<Sums> partials_;
     // Increments (fluid rows; B: wall samples, indexed by b).
-    std::vector<float> inc_, incB_;
+    std::vector<float> inc_, incB_, prev_, prevB_;  // increments; Chebyshev: the last ones applied
     // grad W_ij of this step's pairs (x, y, z apart) and grad W_ib of its boundary pairs,
     // set in prepare(): positions only move in integration, so every pass reuses them.
     std::vector<std::size_t> off_, boff_;

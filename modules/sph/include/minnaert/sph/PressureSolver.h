@@ -40,6 +40,7 @@ struct SolverConfig {
     int minIterations = 2;
     int maxIterations = 100;
     float relaxation = 0.5f;             // DFSPH Jacobi relaxation omega (IISPH uses 0.5)
+    float chebyshevRho = 0.9f;           // DFSPH: Chebyshev acceleration's spectral radius (0: off)
     bool divergenceSolve = true;
     bool warmStart = true;
     float warmStartScale = 0.0f;         // DFSPH: share of last step's multipliers kept (density solve)
