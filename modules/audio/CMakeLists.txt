@@ -31,7 +31,7 @@ mn_add_module(audio
   LIBS Threads::Threads
   PRIVATE_LIBS SDL2::SDL2 OpenAL::OpenAL PkgConfig::SNDFILE)
 if(TARGET minnaert_bubbles)
-  target_sources(minnaert_audio PRIVATE src/BubbleVoices.cpp)
+  target_sources(minnaert_audio PRIVATE src/BubbleVoices.cpp src/VoiceModule.cpp)
   target_link_libraries(minnaert_audio PUBLIC minnaert::bubbles)
   target_compile_definitions(minnaert_audio PUBLIC MN_AUDIO_HAS_BUBBLE_VOICES=1)
 endif()

@@ -1,9 +1,17 @@
 // The bubble-to-voice mapping (BubbleVoices.h): which events give a voice, a
-// release, or nothing, and which waveform a pop takes.
+// release, or nothing, and which waveform a pop takes; the frame system
+// audio.voices (VoiceModule.h) that pushes them into the audio stream's ring.
 #include <doctest/doctest.h>
 
 #if MN_AUDIO_HAS_BUBBLE_VOICES
+#include <vector>
+
+#include "minnaert/audio/AudioStream.h"
 #include "minnaert/audio/BubbleVoices.h"
+#include "minnaert/audio/VoiceModule.h"
+#include "minnaert/audio/WaveBank.h"
+#include "minnaert/bubbles/BubblesModule.h"
+#include "minnaert/engine/Engine.h"
 
 using namespace mn;
 using namespace mn::audio;
@@ -83,5 +91,65 @@ TEST_CASE("bubble voices: merges release the absorbed bubble; a hand-over to the
     BubbleEvent vanished = handed;
     vanished.flags = 0;  // vanished under water without a hand-over: its air escaped
     CHECK(bubbleRelease(vanished, v));
+}
+
+TEST_CASE("audio.voices: the engine's frame system pushes a bubble's voice, then its release, into the stream") {
+    SerialJobSystem jobs;
+    Engine engine(jobs);
+    const float dx = 0.01f;
+    bubbles::BubblesConfig c;
+    bubbles::applySpacing(c, dx);
+    auto& bubbleModule = engine.emplaceModule<bubbles::BubblesModule>(c);
+    AudioConfig ac;
+    AudioStream stream(ac, WaveBank::makeDefault(ac));
+    auto& voices = engine.emplaceModule<VoiceModule>(stream);
+    engine.build();
+    CHECK(engine.frameGraph().hasEdge("bubbles.emit", "audio.voices"));
+    // A pool on a lattice of spacing dx with a ball of air (radius 2 cm) inside it.
+    Table& t = engine.world().table("particles");
+    std::vector<Vec3f> x;
+    std::vector<std::uint8_t> phase;
+    const Vec3f centre{0.1f, 0.1f, 0.1f};
+    for (int k = 0; k < 20; ++k)
+        for (int j = 0; j < 25; ++j)
+            for (int i = 0; i < 20; ++i) {
+                const Vec3f q{(i + 0.5f) * dx, (j + 0.5f) * dx, (k + 0.5f) * dx};
+                x.push_back(q);
+                phase.push_back(lengthSquared(q - centre) <= 0.02f * 0.02f ? 1 : 0);
+            }
+    t.add(x.size());
+    auto pos = t.column<Vec3f>("position");
+    auto ph = t.column<std::uint8_t>("phase");
+    for (std::size_t i = 0; i < x.size(); ++i) pos[i] = x[i];
+    engine.frame(1.0 / 60);  // all liquid; then the air appears (not the scene's initial air: it rings)
+    for (std::size_t i = 0; i < x.size(); ++i) ph[i] = phase[i];
+    engine.frame(1.0 / 60);
+    const auto& events = bubbleModule.pipeline().frameEvents();
+    REQUIRE(events.size() == 1);
+    REQUIRE(events[0].kind == bubbles::BubbleEventKind::Created);
+    REQUIRE((events[0].flags & bubbles::kAudible) != 0);
+    std::vector<VoiceEvent> got(8);
+    got.resize(stream.popEvents(got));
+    REQUIRE(got.size() == 1);
+    CHECK(got[0].bubbleId == events[0].bubbleId);
+    CHECK(got[0].frequency == doctest::Approx(events[0].frequency));
+    CHECK(got[0].time == doctest::Approx(events[0].time));
+    CHECK(voices.voicesRequested() == 1);
+    REQUIRE(voices.lastVoiceSpans().size() == 1);
+    // The air escapes: the bubble pops, and its ring is released first.
+    for (std::size_t k = 0; k < t.size();)
+        if (ph[k] == 1) t.removeRow(k);
+        else ++k;
+    engine.frame(1.0 / 60);
+    REQUIRE(bubbleModule.pipeline().frameEvents().size() == 1);
+    got.assign(8, VoiceEvent{});
+    got.resize(stream.popEvents(got));
+    REQUIRE(!got.empty());
+    CHECK(got[0].flags == kVoiceRelease);
+    CHECK(got[0].bubbleId == bubbleModule.pipeline().frameEvents()[0].bubbleId);
+    // Muted: the release still goes out, no new voice.
+    voices.setMuted(true);
+    voices.push(std::span<const bubbles::BubbleEvent>(events.data(), 0));
+    CHECK(voices.lastVoiceSpans().empty());
 }
 #endif

@@ -1,5 +1,5 @@
-// The pipeline and the engine module: events with acoustics into the ring,
-// scene keys, thread-count independence of the whole frame.
+// The pipeline and the engine module: events with acoustics, scene keys,
+// thread-count independence of the whole frame.
 #include <doctest/doctest.h>
 
 #include <random>
@@ -46,10 +46,10 @@ mnt::Particles scene(const std::vector<Vec3f>& air, float surface) {
 }
 }  // namespace
 
-TEST_CASE("Pipeline: a rising bubble's created and popped events reach the ring with Minnaert acoustics") {
+TEST_CASE("Pipeline: a rising bubble's created and popped events carry Minnaert acoustics") {
     BubblesConfig c = config();
-    c.pushInaudible = true;
     BubblePipeline pipe(c);
+    std::vector<BubbleEvent> got;
     SerialJobSystem jobs;
     const auto b = ball({0.15f, 0.08f, 0.15f}, 0.025f);
     double t = 0;
@@ -62,11 +62,9 @@ TEST_CASE("Pipeline: a rising bubble's created and popped events reach the ring 
         for (const BubbleEvent& e : pipe.frameEvents()) {
             CHECK(e.time <= t + 1.0 / 60);
             CHECK(e.time > t);
+            got.push_back(e);
         }
     }
-    std::vector<BubbleEvent> got;
-    BubbleEvent e;
-    while (pipe.ring().pop(e)) got.push_back(e);
     REQUIRE(got.size() == 2);
     CHECK(got[0].kind == BubbleEventKind::Created);
     CHECK(got[1].kind == BubbleEventKind::Popped);
@@ -76,23 +74,7 @@ TEST_CASE("Pipeline: a rising bubble's created and popped events reach the ring 
     CHECK(got[0].glide == doctest::Approx(0.1));
     // a 2.5 cm bubble rings near 130 Hz (f0 R ~ 3.3 Hz m)
     CHECK(got[0].frequency * got[0].radius == doctest::Approx(3.29).epsilon(0.02));
-    CHECK(pipe.stats().pushed == 2);
-}
-
-TEST_CASE("Pipeline: a full ring drops events and counts them, it never waits") {
-    BubblesConfig c = config();
-    c.pushInaudible = true;
-    c.ringCapacity = 2;
-    BubblePipeline pipe(c);
-    SerialJobSystem jobs;
-    std::vector<Vec3f> air;
-    for (int k = 0; k < 5; ++k)
-        for (Vec3f q : ball({0.04f + 0.05f * k, 0.1f, 0.15f}, 0.015f)) air.push_back(q);
-    auto p = scene(air, 0.3f);
-    pipe.runFrame(jobs, 0, 1.0 / 60, {p.position, p.phase, p.velocity, {}}, p.id);
-    CHECK(pipe.frameEvents().size() == 5);
-    CHECK(pipe.stats().pushed == 2);
-    CHECK(pipe.stats().ringFull == 3);
+    CHECK(pipe.stats().events == 2);
 }
 
 TEST_CASE("Pipeline: the same events on 1 and 2 threads (clustering, tracking, sub-grid)") {
@@ -131,11 +113,10 @@ TEST_CASE("Pipeline: the same events on 1 and 2 threads (clustering, tracking, s
     }
 }
 
-TEST_CASE("BubblesModule: frame systems on the engine fill the ring from the particles table") {
+TEST_CASE("BubblesModule: frame systems on the engine make the events from the particles table") {
     SerialJobSystem jobs;
     Engine engine(jobs);
     BubblesConfig c = config();
-    c.pushInaudible = true;
     auto& mod = engine.emplaceModule<BubblesModule>(c);
     engine.build();
     CHECK(engine.frameGraph().hasEdge("bubbles.cluster", "bubbles.track"));
@@ -151,18 +132,17 @@ TEST_CASE("BubblesModule: frame systems on the engine fill the ring from the par
         ph[i] = p.phase[i];
     }
     engine.frame(1.0 / 60);
-    BubbleEvent e;
-    REQUIRE(mod.pipeline().ring().pop(e));
-    CHECK(e.kind == BubbleEventKind::Created);
-    CHECK(e.radius == doctest::Approx(0.02f).epsilon(0.1));
+    REQUIRE(mod.pipeline().frameEvents().size() == 1);
+    CHECK(mod.pipeline().frameEvents()[0].kind == BubbleEventKind::Created);
+    CHECK(mod.pipeline().frameEvents()[0].radius == doctest::Approx(0.02f).epsilon(0.1));
     CHECK(mod.pipeline().bubbles().bubbles.size() == 1);
     // the air escapes (rows removed): the bubble pops next frame
     for (std::size_t k = 0; k < t.size();)
         if (ph[k] == 1) t.removeRow(k);
         else ++k;
     engine.frame(1.0 / 60);
-    REQUIRE(mod.pipeline().ring().pop(e));
-    CHECK(e.kind == BubbleEventKind::Popped);
+    REQUIRE(mod.pipeline().frameEvents().size() == 1);
+    CHECK(mod.pipeline().frameEvents()[0].kind == BubbleEventKind::Popped);
 }
 
 TEST_CASE("readBubblesConfig: keys, defaults from spacing and gravity, errors name the field") {

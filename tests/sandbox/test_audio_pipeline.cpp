@@ -1,5 +1,5 @@
-// The headless WAV paths of AudioPipeline, driven as the app drives them (push
-// a frame's bubble events, then renderTo the frame's end): the mixer (equal-power
+// The headless WAV paths of AudioPipeline, driven as the app drives them (the
+// voice module pushes a frame's bubble events, then renderTo the frame's end): the mixer (equal-power
 // pan), OpenAL Soft's loopback without HRTF and with HRTF. Where a voice sits,
 // when it starts, that the OpenAL path repeats itself, the limiter counter, and
 // the audio thread's lane in the trace.
@@ -22,6 +22,7 @@
 #include "Scene.h"
 
 #if MN_HAVE_AUDIO
+#include <minnaert/audio/VoiceModule.h>
 #include <minnaert/bubbles/BubbleEvent.h>
 
 using namespace mn;
@@ -70,6 +71,8 @@ bubbles::BubbleEvent bubble(double time, float x, float y, float z, float amplit
 std::vector<float> run(AudioPipeline& a, std::vector<bubbles::BubbleEvent> events, double seconds) {
     const float p[3] = {0, 0, 0}, f[3] = {0, 0, -1}, u[3] = {0, 1, 0};
     a.setListener(p, f, u);
+    audio::VoiceModule voices(*a.stream());  // what the engine's audio.voices system runs
+    a.attach(&voices);
     std::vector<float> all, out;
     const int frames = int(std::lround(seconds * 60));
     for (int k = 1; k <= frames; ++k) {
@@ -77,10 +80,11 @@ std::vector<float> run(AudioPipeline& a, std::vector<bubbles::BubbleEvent> event
         std::vector<bubbles::BubbleEvent> now;
         for (const bubbles::BubbleEvent& e : events)
             if (e.time >= t0 && e.time < t1) now.push_back(e);
-        a.push(now);
+        voices.push(now);
         a.renderTo(t1, out);
         all.insert(all.end(), out.begin(), out.end());
     }
+    a.attach(nullptr);
     return all;
 }
 

@@ -14,8 +14,7 @@ BubblePipeline::BubblePipeline(const BubblesConfig& c)
       tracker_(c.tracker),
       subgrid_(c.subgrid),
       acoustics_(c.acoustics),
-      excitation_(c.excitation),
-      ring_(c.ringCapacity) {}
+      excitation_(c.excitation) {}
 
 void BubblePipeline::cluster(JobSystem& jobs, const ClusterInput& input, std::span<const Entity> ids) {
     events_.clear();  // a new frame
@@ -90,13 +89,7 @@ void BubblePipeline::emit() {
     fillAcoustics(acoustics_, fresh, &excitation_);
     for (const BubbleEvent& e : fresh) {
         ++stats_.events;
-        // Inaudible events are culled, but not those that end a bubble: the host stops its ring.
-        if (!(e.flags & kAudible) && !config_.pushInaudible && endedBubble(e) == 0) {
-            ++stats_.culled;
-            continue;
-        }
-        if (ring_.push(e)) ++stats_.pushed;
-        else ++stats_.ringFull;  // never wait on the consumer
+        if (e.flags & kAudible) ++stats_.audible;
     }
     emitted_ = events_.size();
 }

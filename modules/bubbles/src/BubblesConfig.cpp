@@ -59,8 +59,6 @@ BubblesConfig readBubblesConfig(ConfigReader& scene) {
     const std::string radius = r.choice("radius", "volume", {"volume", "farthest"});
     c.tracker.radiusRule = radius == "volume" ? RadiusRule::Volume : RadiusRule::Farthest;
     c.tracker.popSurfaceDepth = float(r.number("popSurfaceDepth", c.tracker.popSurfaceDepth, {.min = 0, .max = 100}));
-    c.ringCapacity = std::size_t(r.integer("ringCapacity", int(c.ringCapacity), {.min = 2, .max = 1 << 24}));
-    c.pushInaudible = r.boolean("pushInaudible", c.pushInaudible);
 
     ConfigReader s = r.object("subgrid");
     SubgridConfig& g = c.subgrid;

@@ -41,7 +41,7 @@ void BubblesModule::registerWith(Registry& registry) {
     Table& table = world.addTable(kTable);
     columnsOf(table);
     for (const char* r : {"particles", "particles.position", "particles.velocity", "particles.pressure", "bubbles.set",
-                          "bubbles.events", "bubbles.subgrid", "bubbles.ring", "air.handovers"})
+                          "bubbles.events", "bubbles.subgrid", "air.handovers"})
         registry.declareResource(r);
     if (!config_.enabled) return;
     BubblePipeline* p = pipeline_;
@@ -72,7 +72,7 @@ void BubblesModule::registerWith(Registry& registry) {
                             p->subgrid(c.jobs, c.time, c.dt, col.position.span(), p->idScratch());
                         }});
     // depends on: bubbles.subgrid (bubbles.events).
-    registry.addSystem(Phase::Frame, {"bubbles.emit", {"bubbles.subgrid"}, {"bubbles.events", "bubbles.ring"},
+    registry.addSystem(Phase::Frame, {"bubbles.emit", {"bubbles.subgrid"}, {"bubbles.events"},
                                       [p](SystemContext&) { p->emit(); }});
 }
 

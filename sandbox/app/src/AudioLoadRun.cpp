@@ -59,11 +59,10 @@ AudioLoadResult runAudioLoad(const AudioLoadOptions& opt) {
     r.policy = policy.text();
     r.hardware = policy.hardware;
 
-    SceneRunner runner(scene,
-                       AudioPipeline::Mode::None);  // the sound goes to `live` below, which outlives restarts
-    r.workers = runner.threadCount();
     AudioPipeline live(scene, AudioPipeline::Mode::Live);
     if (!live.deviceError().empty()) throw OutputError("audio device: " + live.deviceError());
+    SceneRunner runner(scene, live);  // the voices go to `live`, which outlives the restarts
+    r.workers = runner.threadCount();
 #if MN_HAVE_RENDER
     {
         const render::OrbitCamera cam(scene.modules.render.camera);
@@ -94,7 +93,6 @@ AudioLoadResult runAudioLoad(const AudioLoadOptions& opt) {
         if (now >= opt.seconds) break;
         runner.advanceFrame();
         ++r.frames;
-        live.push(runner.bubbleFrameEvents());
         if (runner.time() >= scene.run.duration - 1e-9) {
             simBase += runner.time();
             runner.reset();

@@ -25,7 +25,6 @@
 #endif
 
 #include <minnaert/audio/AudioOutput.h>
-#include <minnaert/audio/BubbleVoices.h>
 #include <minnaert/audio/AudioStream.h>
 #include <minnaert/audio/Limiter.h>
 #include <minnaert/audio/LiveClock.h>
@@ -33,6 +32,7 @@
 #include <minnaert/audio/PacedOutput.h>
 #include <minnaert/audio/Realtime.h>
 #include <minnaert/audio/SdlOutput.h>
+#include <minnaert/audio/VoiceModule.h>
 #include <minnaert/audio/WaveBank.h>
 #endif
 
@@ -118,8 +118,7 @@ struct AudioPipeline::Impl {
     std::unique_ptr<OfflineRenderer> offline;    // offline: the audio thread
     std::unique_ptr<audio::Limiter> limiter;     // offline OpenAL: the mixer's limiter on its output
     std::atomic<std::uint64_t> limited{0};       // its limitedFrames (written by the audio thread)
-    std::vector<audio::VoiceEvent> events, releases;
-    audio::LiveClock live;  // live: when each frame's events are due
+    audio::LiveClock live;  // live: when each frame's events are due (the voice module's)
     bool muted = false;
 
     audio::OpenAlOutput* openal() const { return dynamic_cast<audio::OpenAlOutput*>(output.get()); }
@@ -190,7 +189,7 @@ void AudioPipeline::stop() {
 
 void AudioPipeline::reset(Trace* trace) {
     rendered_ = 0;
-    requested_ = 0;
+    voices_ = nullptr;  // it pushed into the stream replaced below
 #if MN_HAVE_AUDIO
     Impl& a = *impl_;
     stop();
@@ -263,51 +262,36 @@ std::string AudioPipeline::description() const {
     return "?";
 }
 
-void AudioPipeline::push(std::span<const bubbles::BubbleEvent> frameEvents) {
+audio::AudioStream* AudioPipeline::stream() {
 #if MN_HAVE_AUDIO
-    if (mode_ == Mode::None) return;
-    Impl& a = *impl_;
-    a.events.clear();
-    a.releases.clear();
-    spans_.clear();
-    const audio::BubbleVoiceMapping mapping = audio::BubbleVoiceMapping::fromBank(*a.bank);
-    for (const bubbles::BubbleEvent& e : frameEvents) {
-        // The bubble burst or was absorbed: its ring stops (releases go first, so a pop of
-        // the same bubble at the same time keeps its own voice).
-        audio::VoiceEvent v;
-        if (audio::bubbleRelease(e, v)) a.releases.push_back(v);
-        if (!audio::bubbleVoice(e, mapping, v)) continue;
-        a.events.push_back(v);
-        const audio::WaveTable& table = (*a.bank)[v.waveform];
-        const double length = table.looped() ? (v.damping > 0 ? std::log(1000.0) / v.damping : 1e9)
-                                             : double(table.length()) / table.sampleRate();
-        spans_.push_back({e.time, e.time + length});
-    }
-    if (mode_ == Mode::Live) {
-        // Live, the frame's events are due from the moment it is handed over, at their spacing in
-        // simulation time, whether the simulation keeps pace with the wall clock or not (LiveClock).
-        double earliest = std::numeric_limits<double>::infinity();
-        for (const audio::VoiceEvent& e : a.releases) earliest = std::min(earliest, e.time);
-        if (!a.muted)
-            for (const audio::VoiceEvent& e : a.events) earliest = std::min(earliest, e.time);
-        a.live.beginFrame(earliest, a.stream->now());
-        for (std::vector<audio::VoiceEvent>* list : {&a.releases, &a.events})
-            for (audio::VoiceEvent& e : *list) {
-                e.dueTimeNs = a.live.dueNs(e.time);
-                e.time = double(e.dueTimeNs) * 1e-9;  // the stream's time base: its clock
-            }
-    }
-    if (!a.releases.empty()) a.stream->push(std::span<const audio::VoiceEvent>(a.releases));
-    if (a.muted || a.events.empty()) {
-        spans_.clear();
-        return;
-    }
-    const std::size_t accepted = a.stream->push(std::span<const audio::VoiceEvent>(a.events));
-    requested_ += accepted;
-    spans_.resize(std::min(spans_.size(), accepted));
-#else
-    (void)frameEvents;
+    if (mode_ != Mode::None) return impl_->stream.get();
 #endif
+    return nullptr;
+}
+
+void AudioPipeline::attach(audio::VoiceModule* voices) {
+    voices_ = voices;
+#if MN_HAVE_AUDIO
+    if (!voices_) return;
+    voices_->setLiveClock(mode_ == Mode::Live ? &impl_->live : nullptr);
+    voices_->setMuted(impl_->muted);
+#endif
+}
+
+std::vector<AudioPipeline::VoiceSpan> AudioPipeline::lastVoiceSpans() const {
+    std::vector<VoiceSpan> out;
+#if MN_HAVE_AUDIO
+    if (voices_)
+        for (const audio::VoiceModule::VoiceSpan& v : voices_->lastVoiceSpans()) out.push_back({v.start, v.end});
+#endif
+    return out;
+}
+
+std::uint64_t AudioPipeline::voicesRequested() const {
+#if MN_HAVE_AUDIO
+    if (voices_) return voices_->voicesRequested();
+#endif
+    return 0;
 }
 
 void AudioPipeline::renderTo(double simTime, std::vector<float>& out) {
@@ -336,6 +320,7 @@ void AudioPipeline::setListener(const float p[3], const float f[3], const float 
 void AudioPipeline::setMuted(bool muted) {
 #if MN_HAVE_AUDIO
     impl_->muted = muted;
+    if (voices_) voices_->setMuted(muted);
 #else
     (void)muted;
 #endif

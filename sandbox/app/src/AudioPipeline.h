@@ -1,6 +1,7 @@
 #pragma once
-// Sound of a run: the bubbles module's typed events -> VoiceEvents (the audio
-// module's bubble-to-voice mapping, BubbleVoices.h) -> an mn::audio::AudioStream,
+// Sound of a run: the stream, its consumer and its output. The engine's frame
+// system audio.voices (mn::audio::VoiceModule, attached with attach()) maps the
+// bubbles module's typed events to VoiceEvents into the mn::audio::AudioStream,
 // whose SpscRing is the one sim -> audio thread hand-off.
 //   Offline (headless): a thread of the pipeline's own (named "audio" in the
 //     trace) is the stream's consumer, as a device callback would be.
@@ -20,7 +21,7 @@
 //     mixer's 256-frame block this gives the same samples as one call per frame.
 //   Live (window): an SDL2 output pulls the stream from its callback thread
 //     (or OpenAL, or the clock-paced device, as audio.output says). Each
-//     frame's events are due from the moment push() hands them over, at their
+//     frame's events are due from the moment audio.voices hands them over, at their
 //     spacing in simulation time (audio::LiveClock), so a simulation slower or
 //     faster than real time neither makes them late nor piles them up; the
 //     stream plays each `latency` after it is due. The audio thread gets the
@@ -38,8 +39,9 @@
 namespace mn {
 class Trace;
 }
-namespace mn::bubbles {
-struct BubbleEvent;
+namespace mn::audio {
+class AudioStream;
+class VoiceModule;
 }
 
 namespace mn::app {
@@ -81,15 +83,18 @@ public:
     // the live device, or "off".
     std::string description() const;
 
-    // Simulation thread: this frame's bubble events (with acoustics): releases of the
-    // bubbles they end, voices for the audible ones, into the stream's ring.
-    void push(std::span<const bubbles::BubbleEvent> frameEvents);
-    // When each voice of the last push() sounds: from its event time until its ring
+    // The stream the engine's audio.voices system pushes into (null with Mode::None or
+    // without the audio module). A new one after each reset().
+    audio::AudioStream* stream();
+    // The engine's voice module for this stream (null: none): it gets the live clock
+    // and the mute state. Call after each reset(), once the engine is built.
+    void attach(audio::VoiceModule* voices);
+    // When each voice of the last frame sounds: from its event time until its ring
     // has decayed 60 dB (ln 1000 / damping) or its one-shot table ends [s].
     struct VoiceSpan {
         double start = 0, end = 0;
     };
-    const std::vector<VoiceSpan>& lastVoiceSpans() const { return spans_; }
+    std::vector<VoiceSpan> lastVoiceSpans() const;
     // Offline: the samples of [previous end, simTime) into out (interleaved stereo);
     // the audio thread renders them while this waits.
     void renderTo(double simTime, std::vector<float>& out);
@@ -101,7 +106,7 @@ public:
     // before the trace it records into is destroyed.
     void stop();
 
-    std::uint64_t voicesRequested() const { return requested_; }
+    std::uint64_t voicesRequested() const;
     std::size_t activeVoices() const;
     std::uint64_t voicesStarted() const;
     // Output frames the limiter changed: the mixer's (MixerStats::limitedFrames), or offline
@@ -137,9 +142,9 @@ public:
 private:
     Mode mode_;
     int sampleRate_ = 48000;
-    std::uint64_t rendered_ = 0, requested_ = 0;
+    std::uint64_t rendered_ = 0;
     std::string deviceError_;
-    std::vector<VoiceSpan> spans_;
+    audio::VoiceModule* voices_ = nullptr;
     std::unique_ptr<Impl> impl_;
 };
 

@@ -1,7 +1,5 @@
 #include "BubblePipeline.h"
 
-#include "AudioPipeline.h"
-
 #if MN_HAVE_BUBBLES
 #include <minnaert/bubbles/BubblePipeline.h>
 #endif
@@ -65,8 +63,7 @@ BubbleEventRow toRow(const bubbles::BubbleEvent& e) {
 }  // namespace
 #endif
 
-void BubblePipeline::update(std::size_t particles, std::vector<BubbleEventRow>& rows,
-                            AudioPipeline& audio) {
+void BubblePipeline::update(std::size_t particles, std::vector<BubbleEventRow>& rows) {
 #if MN_HAVE_BUBBLES
     if (!module_) return;
     const bubbles::BubbleSet& set = module_->bubbles();
@@ -104,12 +101,8 @@ void BubblePipeline::update(std::size_t particles, std::vector<BubbleEventRow>& 
         ++counts_[r.kind];
         rows.push_back(r);
     }
-    // The frame's typed events go straight to the audio pipeline, which maps them to
-    // voices (audio::bubbleVoice / bubbleRelease) into the stream's ring: the one
-    // hand-off to the audio thread.
-    audio.push(module_->frameEvents());
 #else
-    (void)particles, (void)rows, (void)audio;
+    (void)particles, (void)rows;
 #endif
 }
 

@@ -1,10 +1,9 @@
 #pragma once
 // The app's side of the bubbles module (mn::bubbles::BubblesModule, frame
-// systems cluster -> track -> subgrid -> emit): after each frame it turns the
-// frame's events (with their acoustic parameters) into BubbleEventRows for the
-// CSV, hands the typed events to the audio pipeline (which maps them to voices
-// into the audio stream's ring), and keeps per-particle bubble ids for
-// snapshots and the render.
+// systems cluster -> track -> subgrid -> emit, then audio.voices): after each
+// frame it turns the frame's events (with their acoustic parameters) into
+// BubbleEventRows for the CSV and keeps per-particle bubble ids for snapshots
+// and the render.
 // Without the bubbles module (or with "bubbles": {"enabled": false}) it
 // reports nothing.
 #include <cstdint>
@@ -23,8 +22,6 @@ struct BubbleEvent;
 
 namespace mn::app {
 
-class AudioPipeline;
-
 class BubblePipeline {
 public:
     // module: the bubbles module's pipeline (null: none).
@@ -33,8 +30,8 @@ public:
     BubblePipeline(const BubblePipeline&) = delete;
     BubblePipeline& operator=(const BubblePipeline&) = delete;
 
-    // After Engine::frame: appends this frame's events to rows and hands them to audio.
-    void update(std::size_t particles, std::vector<BubbleEventRow>& rows, AudioPipeline& audio);
+    // After Engine::frame: appends this frame's events to rows.
+    void update(std::size_t particles, std::vector<BubbleEventRow>& rows);
 
     bool active() const { return module_ != nullptr; }
     // The last frame's typed events, with acoustics (empty without the module).

@@ -18,6 +18,9 @@
 #if MN_HAVE_BUBBLES && MN_HAVE_SPH
 #include <minnaert/bubbles/BubblesModule.h>
 #endif
+#if MN_HAVE_AUDIO && MN_HAVE_BUBBLES && MN_HAVE_SPH
+#include <minnaert/audio/VoiceModule.h>
+#endif
 
 namespace mn::app {
 
@@ -28,11 +31,18 @@ SceneRunner::SceneRunner(const Scene& scene, AudioPipeline::Mode audio)
     build();
 }
 
+SceneRunner::SceneRunner(const Scene& scene, AudioPipeline& sound)
+    : scene_(scene), audioMode_(sound.mode()), sound_(&sound) {
+    jobs_ = makeJobSystem(liveWorkerPolicy(scene_, sound.mode() == AudioPipeline::Mode::Live).workers);
+    build();
+}
+
 SceneRunner::~SceneRunner() = default;
 
 void SceneRunner::build() {
     // The audio thread records into the engine's trace: stop it before that goes.
     if (audio_) audio_->stop();
+    if (sound_) sound_->attach(nullptr);  // its voice module goes with the engine
     bubbles_.reset();
 #if MN_HAVE_SPH
     twoPhaseModule_ = nullptr;
@@ -44,7 +54,17 @@ void SceneRunner::build() {
     ec.trace.enabled = scene_.run.output.trace;
     engine_ = std::make_unique<Engine>(*jobs_, ec);
     jobs_->setTrace(engine_->trace().enabled() ? &engine_->trace() : nullptr);
+    // The sound first: the voice module pushes into its stream (a new one each reset).
+    Trace* trace = engine_->trace().enabled() ? &engine_->trace() : nullptr;
+    if (!sound_ || audio_) {
+        if (!audio_)
+            audio_ = std::make_unique<AudioPipeline>(scene_, audioMode_, trace);
+        else
+            audio_->reset(trace);
+        sound_ = audio_.get();
+    }
     bubbles::BubblePipeline* bubbleModule = nullptr;
+    audio::VoiceModule* voices = nullptr;
     try {
 #if MN_HAVE_SPH
         // Liquid (and air): the SPH module's systems run each step; the
@@ -61,6 +81,10 @@ void SceneRunner::build() {
         if (scene_.modules.bubbles.enabled)
             bubbleModule = &engine_->emplaceModule<bubbles::BubblesModule>(scene_.modules.bubbles).pipeline();
 #endif
+#if MN_HAVE_AUDIO && MN_HAVE_BUBBLES && MN_HAVE_SPH
+        // Frame system audio.voices: the bubble events' voices into the stream's ring.
+        if (bubbleModule && sound_->stream()) voices = &engine_->emplaceModule<audio::VoiceModule>(*sound_->stream());
+#endif
         engine_->build();
 #if MN_HAVE_SPH
         twoPhaseModule_->initialize(*jobs_);  // container, fluid blocks, air seeding, forces
@@ -70,11 +94,7 @@ void SceneRunner::build() {
     } catch (const std::exception& e) {
         throw SimulationError(std::string("setting up the scene: ") + e.what());
     }
-    Trace* trace = engine_->trace().enabled() ? &engine_->trace() : nullptr;
-    if (!audio_)
-        audio_ = std::make_unique<AudioPipeline>(scene_, audioMode_, trace);
-    else
-        audio_->reset(trace);
+    sound_->attach(voices);
     bubbles_ = std::make_unique<BubblePipeline>(bubbleModule);
 #if MN_HAVE_SPH
     plausibility_ = std::make_unique<Plausibility>(*sim_);
@@ -91,7 +111,10 @@ void SceneRunner::reset() { build(); }
 
 void SceneRunner::reset(const Scene& scene) {
     scene_ = scene;
-    audio_.reset();  // voices, sample rate or output may have changed
+    if (audio_) {
+        audio_.reset();  // voices, sample rate or output may have changed
+        sound_ = nullptr;
+    }
     build();
 }
 
@@ -166,7 +189,7 @@ void SceneRunner::stepOnce(float dt) { engine_->step(dt); }
 #endif
 
 void SceneRunner::afterFrame() {
-    bubbles_->update(particleCount(), frameEvents_, *audio_);
+    bubbles_->update(particleCount(), frameEvents_);
     totalEvents_ += frameEvents_.size();
 }
 
@@ -212,9 +235,9 @@ nlohmann::json SceneRunner::statsJson() const {
                      {"bubbles", bubbleCount()},
                      {"subgridBubbles", subgridBubbleCount()},
                      {"bubbleEvents", totalEvents_},
-                     {"voicesRequested", audio_->voicesRequested()},
-                     {"voicesStarted", audio_->voicesStarted()},
-                     {"limitedFrames", audio_->limitedFrames()}};
+                     {"voicesRequested", sound_->voicesRequested()},
+                     {"voicesStarted", sound_->voicesStarted()},
+                     {"limitedFrames", sound_->limitedFrames()}};
     if (bubbles_) j["bubbleEventsByKind"] = bubbles_->eventCounts();
 #if MN_HAVE_SPH
     const sph::Diagnostics& d = sim_->diagnostics();

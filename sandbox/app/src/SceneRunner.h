@@ -5,9 +5,9 @@
 // physics lives in the modules.
 //
 // One frame: adaptive SPH steps through Engine::step until the frame's end
-// time (dt from SphModule::nextTimeStep), then Engine::frame (the frame
-// systems), then bubbles (cluster -> track -> acoustics -> events) and the
-// events' voices into the audio stream. The audio pipeline's thread (the
+// time (dt from SphModule::nextTimeStep), then Engine::frame: the frame
+// systems, bubbles (cluster -> track -> sub-grid -> acoustics -> events) and
+// audio.voices (the events' voices into the audio stream's ring). The audio pipeline's thread (the
 // offline renderer or the live callback) records its lane "audio" into the
 // engine's trace when the scene traces.
 #include <cstdint>
@@ -58,6 +58,9 @@ public:
     // Builds the engine and modules for the scene (ConfigError for settings
     // the modules reject, SimulationError for a set-up that fails).
     SceneRunner(const Scene& scene, AudioPipeline::Mode audio);
+    // The same, with the voices going to a pipeline of the caller's that outlives the
+    // runner's resets (the loaded audio benchmark's live output).
+    SceneRunner(const Scene& scene, AudioPipeline& sound);
     ~SceneRunner();
     SceneRunner(const SceneRunner&) = delete;
     SceneRunner& operator=(const SceneRunner&) = delete;
@@ -81,7 +84,7 @@ public:
     Engine& engine() { return *engine_; }
     JobSystem& jobs() { return *jobs_; }
     unsigned threadCount() const { return jobs_->threadCount(); }
-    AudioPipeline& audio() { return *audio_; }
+    AudioPipeline& audio() { return *sound_; }
 
     // Outputs.
     void snapshot(ParticleSnapshot& out) const;
@@ -117,7 +120,8 @@ private:
     AudioPipeline::Mode audioMode_;
     std::unique_ptr<JobSystem> jobs_;
     std::unique_ptr<Engine> engine_;
-    std::unique_ptr<AudioPipeline> audio_;
+    std::unique_ptr<AudioPipeline> audio_;  // owned (null with an external pipeline)
+    AudioPipeline* sound_ = nullptr;         // audio_ or the external one
     std::unique_ptr<BubblePipeline> bubbles_;
 #if MN_HAVE_SPH
     sph::SphModule* sphModule_ = nullptr;

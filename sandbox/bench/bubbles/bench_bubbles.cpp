@@ -174,9 +174,6 @@ int main(int argc, char** argv) {
                 pipe.subgrid(*jobs, f / 60.0, 1 / 60.0, s.position, s.id);
                 pipe.emit();
                 const auto t3 = Clock::now();
-                BubbleEvent e;
-                while (pipe.ring().pop(e)) {
-                }
                 if (f == 0) continue;  // warm-up (first allocation, all bubbles created)
                 tc.push_back(ms(t1 - t0));
                 tt.push_back(ms(t2 - t1));

@@ -1,18 +1,17 @@
 #pragma once
 // The per-frame bubble work without the Engine: cluster -> track -> sub-grid
-// -> acoustics + push to the lock-free ring. BubblesModule runs the same four
-// stages as frame systems; tests, benchmarks and tools call them directly.
+// -> acoustics. BubblesModule runs the same four stages as frame systems; tests,
+// benchmarks and tools call them directly.
 //
 //   mn::bubbles::BubblePipeline p(config);
 //   p.runFrame(jobs, time, dt, {positions, phases, velocities, pressures}, ids);
 //   for (const auto& e : p.frameEvents()) ...;   // this frame's events (with acoustics)
-//   // audio thread: BubbleEvent e; while (p.ring().pop(e)) ...
 //
-// The ring gets the audible events and those that end a bubble (endedBubble():
-// the host stops that bubble's ring). The simulation never waits on audio: a
-// full ring drops the event and counts it.
+// The events reach the audio thread through the audio module's frame system
+// audio.voices (mn::audio::VoiceModule), which maps them to voices into the
+// AudioStream's lock-free ring: the one hand-off between the threads.
 // Thread safety: stages from one thread at a time (they run parallel loops
-// themselves); ring() has one producer (the stages) and one consumer.
+// themselves).
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -24,16 +23,13 @@
 #include "minnaert/bubbles/BubbleTracker.h"
 #include "minnaert/bubbles/BubblesConfig.h"
 #include "minnaert/bubbles/SubgridBubbles.h"
-#include "minnaert/engine/Ring.h"
 #include "minnaert/engine/Storage.h"
 
 namespace mn::bubbles {
 
 struct PipelineStats {
-    std::uint64_t events = 0;        // all events made
-    std::uint64_t pushed = 0;        // into the ring
-    std::uint64_t culled = 0;        // not audible and ending no bubble: not pushed
-    std::uint64_t ringFull = 0;      // dropped because the consumer lags
+    std::uint64_t events = 0;   // all events made
+    std::uint64_t audible = 0;  // of them with kAudible (acoustics: a voice someone hears)
 };
 
 class BubblePipeline {
@@ -50,6 +46,7 @@ public:
     void track(double time, std::span<const Entity> ids, double dt = 0);
     void subgrid(JobSystem& jobs, double time, double dt, std::span<const Vec3f> positions,
                  std::span<const Entity> ids);
+    // The frame's new events get their acoustics (frequency, decay, amplitude, kAudible).
     void emit();
     // Bubbles handed over by the resolved model (after cluster, before subgrid): each a
     // sub-grid bubble of that volume's radius (SubgridBubbles::adopt).
@@ -65,7 +62,6 @@ public:
 
     const BubbleSet& bubbles() const { return clusterer_.result(); }
     const std::vector<BubbleEvent>& frameEvents() const { return events_; }
-    SpscRing<BubbleEvent>& ring() { return ring_; }
     const PipelineStats& stats() const { return stats_; }
     BubbleClusterer& clusterer() { return clusterer_; }
     BubbleTracker& tracker() { return tracker_; }
@@ -82,7 +78,6 @@ private:
     SubgridBubbles subgrid_;
     acoustics::BubbleAcoustics acoustics_;
     Excitation excitation_;
-    SpscRing<BubbleEvent> ring_;
     std::vector<BubbleEvent> events_;
     std::size_t emitted_ = 0;  // events_ already emitted this frame
     std::vector<Entity> ids_;

@@ -5,7 +5,7 @@
 //   "bubbles": { "enabled": true, "criterion": "enclosed" | "pressure" | "all",
 //                "minParticles": 1, "minCoverage": 0.9, "minEnclosure": 0.5,
 //                "pressureThreshold": 0, "cellSize": 2*spacing, "radius": "volume" | "farthest",
-//                "popSurfaceDepth": 0.02, "ringCapacity": 4096, "pushInaudible": false,
+//                "popSurfaceDepth": 0.02,
 //                "subgrid": { "enabled": true, "drops": true, "splashes": true,
 //                             "maxDropParticles": 400, "regularRadius": 0.00022, "regularSpread": 0.15,
 //                             "irregularMeanCount": 2, "splashSpeed": 0.5, "splashRate": 20000,
@@ -39,8 +39,6 @@ struct BubblesConfig {
     SubgridConfig subgrid{};
     ExcitationConfig excitation{};
     acoustics::AcousticsConfig acoustics{};
-    std::size_t ringCapacity = 4096;  // events in the lock-free ring to the audio thread
-    bool pushInaudible = false;       // also push events acoustics culled
 };
 
 // Reads `bubbles` and `acoustics` (and `spacing`, `gravity`) from the scene root.

@@ -6,7 +6,7 @@
 //   bubbles.track    reads bubbles.set (ids written into it);  writes bubbles.set, bubbles.events
 //   bubbles.subgrid  reads bubbles.set, particles.position, particles.velocity;
 //                    writes bubbles.subgrid, bubbles.events
-//   bubbles.emit     reads bubbles.subgrid; writes bubbles.events, bubbles.ring
+//   bubbles.emit     reads bubbles.subgrid; writes bubbles.events (their acoustics)
 // Particles come from the "particles" table of the sph module (columns
 // "position", "velocity", "phase" uint8 0 liquid / 1 air, "pressure"); stable
 // ids are the table's entities. Resource names it reads are declared here too,
