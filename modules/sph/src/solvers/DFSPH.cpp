@@ -66,6 +66,7 @@ public:
     const char* name() const override { return "dfsph"; }
 
     void prepare(ForceContext& ctx) override {
+        ratesValid_ = false;
         const ParticleView P = ctx.particles;
         const std::size_t n = P.count;
         loadPhases(ctx);
@@ -261,6 +262,16 @@ private:
             if (walls) prevB_.assign(walls_.size(), 0.0f);
         }
         float w = 1.0f;
+        // The divergence solve ends on a rate pass over the velocities it leaves; the
+        // constant-density solve, with nothing in between (no warm start), starts with the
+        // same rates: it reads them back instead of a pass over the pairs.
+        const bool keep = !density;
+        if (keep) {
+            rate_.resize(rows);
+            ratesValid_ = false;
+        }
+        bool reuse = density && ratesValid_ && rate_.size() == rows;
+        ratesValid_ = false;
 
         // Warm start: the last step's multipliers. The constant-density solve keeps
         // warmStartScale of them, and only where the particle is predicted to compress (as
@@ -287,6 +298,7 @@ private:
                 });
             }
             transpose(ctx, lam, lamB, P.velocity, -dt, nullptr);
+            reuse = false;
         }
 
         // Each update: one pass for every row's rate, increment and error, one for the
@@ -302,7 +314,8 @@ private:
                     for (std::size_t k = r.begin; k < r.end; ++k) {
                         float res, inc;
                         if (k < n) {
-                            const float rate = fluidRate(ctx, k, P.velocity, true);
+                            const float rate = reuse ? rate_[k] : fluidRate(ctx, k, P.velocity, true);
+                            if (keep) rate_[k] = rate;
                             if (density) {
                                 res = delta_[k] + dt * rate - restNumber_;
                                 inc = omega * res * invD_[k] * invDt2;
@@ -325,7 +338,8 @@ private:
                         } else {
                             const std::size_t a = k - n;
                             const std::uint32_t b = activeWalls[a];
-                            const float rate = walls_.rate(ctx, a, P.velocity, true);
+                            const float rate = reuse ? rate_[k] : walls_.rate(ctx, a, P.velocity, true);
+                            if (keep) rate_[k] = rate;
                             if (density) inc = omega * (walls_.number(b) + dt * rate - restNumber_) * walls_.inverseDiagonal(b) * invDt2;
                             else inc = walls_.full(b) ? omega * dt * rate * walls_.inverseDiagonal(b) * invDt2 : -lamB[b];
                             if (chebyshev) {
@@ -341,7 +355,11 @@ private:
                 [](Sums a, const Sums& b) { return Sums{std::max(a.a, b.a), 0, a.err + b.err}; });
             err = float(e.err * errNorm);
             const bool within = err <= tolerance && float(e.a) <= 1.0f;
-            if ((within && it >= minIt) || it >= config_.maxIterations) break;
+            reuse = false;
+            if ((within && it >= minIt) || it >= config_.maxIterations) {
+                ratesValid_ = keep;  // the velocities this pass read are the ones left
+                break;
+            }
             transpose(ctx, inc_.data(), walls ? incB_.data() : nullptr, P.velocity, -dt, lam);
             for (const std::uint32_t b : activeWalls) lamB[b] += incB_[b];
             ++it;
@@ -624,6 +642,8 @@ private:
     std::vector<Sums> partials_;
     // Increments (fluid rows; B: wall samples, indexed by b).
     std::vector<float> inc_, incB_, prev_, prevB_;  // increments; Chebyshev: the last ones applied
+    std::vector<float> rate_;  // the divergence solve's last rates per row (fluid, then active walls)
+    bool ratesValid_ = false;  // rate_ holds the rates of the current velocities
     // grad W_ij of this step's pairs (x, y, z apart) and grad W_ib of its boundary pairs,
     // set in prepare(): positions only move in integration, so every pass reuses them.
     std::vector<std::size_t> off_, boff_;
