@@ -398,6 +398,47 @@ TEST_CASE("weakly compressible tank stays near rest density") {
     CHECK(d.lost == 0);
 }
 
+TEST_CASE("weakly compressible tank: the pressure below the surface is rho g d (the full SPH gradient)") {
+    // The thesis's pressure force (3.12, Mueller et al. 2003) carries a factor 1/2 that
+    // halves the pressure gradient in a full neighbourhood, so a resting column needed twice
+    // rho g d; the force now has the whole gradient, the walls the mirrored pressure.
+    Tank t;
+    t.method = "wcsph";
+    t.depth = 0.2f;
+    Simulation sim(test::sceneFromJson(tankJson(t)));
+    TbbJobSystem jobs(2);
+    sim.initialize(jobs);
+    for (int f = 0; f < 30; ++f) sim.advance(jobs, 1.0 / 30);  // settle 1 s
+    const float s = t.spacing, rho0 = 998.2f, g = 9.81f;
+    std::map<int, LayerStats> layers;
+    for (int f = 0; f < 15; ++f) {
+        sim.advance(jobs, 1.0 / 30);
+        const ParticleView P = sim.view();
+        const float surface = measuredSurface(P, s, 0.2f * 0.2f);
+        for (std::size_t i = 0; i < P.count; ++i) {
+            const Vec3f x = P.position[i];
+            if (std::abs(x.x) > 0.1f - 2 * s || std::abs(x.z) > 0.1f - 2 * s) continue;
+            LayerStats& L = layers[int(std::floor((surface - x.y) / (2 * s)))];
+            L.p += P.pressure[i];
+            L.y += surface - x.y;
+            L.n += 1;
+        }
+    }
+    int checked = 0;
+    for (auto& [k, L] : layers) {
+        const double depth = L.y / L.n, p = L.p / L.n, expected = rho0 * g * depth;
+        MESSAGE("wcsph layer " << k << " depth " << depth << " p " << p << " rho g d " << expected << " rel "
+                               << (p - expected) / expected);
+        if (depth > 3 * s && depth < t.depth - 2 * s) {
+            // Measured +0.2 % and +8.6 % (the column still rings after 1 s: the layers move by
+            // about 5 % with the averaging window); the halved gradient read +100 %.
+            CHECK(std::abs(p / expected - 1.0) < 0.15);
+            ++checked;
+        }
+    }
+    CHECK(checked >= 2);
+}
+
 TEST_CASE("SphModule runs the same step as Simulation through the engine's job graph") {
     const SceneConfig cfg = test::sceneFromJson(sloshJson("dfsph"));
     SerialJobSystem jobs;

@@ -2,9 +2,13 @@
 //   state equation "wcsph"  p_i = k (rho_i - rho0)                       (3.10, 3.19, 3.20)
 //   state equation "tait"   p_i = B ((rho_i/rho0)^gamma - 1), B = rho0 k / gamma
 //                           (Becker & Teschner 2007; k = c^2, the same speed of sound)
-//   pressure force (3.12)   f_i = - sum_j m_j (p_i + p_j) / (2 rho_j) grad W_ij,  a_i = f_i / rho_i
-//   walls (Akinci 2012, eq. 10, mirrored pressure p_b = p_i, rho_b = rho_i):
-//                           a_i += - sum_b psi_b p_i / rho_i^2 grad W_ib,  psi_b = rho0_i V_b
+//   pressure force          f_i = - sum_j m_j (p_i + p_j) / rho_j grad W_ij,  a_i = f_i / rho_i
+//                           (3.12 without its 1/2: sum_j V_j p_i grad W_ij ~ p_i grad 1 = 0 in
+//                           a full neighbourhood, so 3.12 gives grad p / 2 and a resting column
+//                           stood at twice rho g d; antisymmetric pair by pair as 3.12)
+//   walls (Akinci 2012, eq. 10, with the pressure mirrored, p_b = p_i, rho_b = rho_i, as a
+//   fluid pair would read it):
+//                           a_i += - sum_b psi_b 2 p_i / rho_i^2 grad W_ib,  psi_b = rho0_i V_b
 // Negative pressures are clamped to 0 unless configured otherwise (no tensile clumping
 // at the free surface). Time step: acoustic CFL dt <= 0.4 (h/2) / (c + v_max).
 #include <algorithm>
@@ -65,9 +69,9 @@ public:
                         S.dy[t] = d.y;
                         S.dz[t] = d.z;
                         S.a[t] = (kUniform ? mOnly : mass[P.phase[j]]) * (pi + P.pressure[j]);
-                        S.b[t] = 2.0f * P.density[j];
+                        S.b[t] = P.density[j];
                     }
-                    // s_ij grad factor: m_j (p_i + p_j) / (2 rho_j) * g(r_ij).
+                    // s_ij grad factor: m_j (p_i + p_j) / rho_j * g(r_ij).
                     {
                         // |x_i - x_j|^2 as the list build computed it (this step's positions).
                         const float* __restrict r2 = ctx.neighbours.distances2Of(i).data();
@@ -83,7 +87,7 @@ public:
                     }
                     Vec3f a = f / rhoi;
                     if (pi != 0) {
-                        const float psiScale = rho0[P.phase[i]] * pi / (rhoi * rhoi);
+                        const float psiScale = 2.0f * rho0[P.phase[i]] * pi / (rhoi * rhoi);
                         for (const std::uint32_t b : ctx.boundaryNeighbours.of(i)) {
                             const Vec3f d = xi - B.position[b];
                             const float rr = std::sqrt(dot(d, d));
