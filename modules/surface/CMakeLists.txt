@@ -11,4 +11,5 @@ mn_add_module(surface
     src/MeshMeasures.cpp
     src/MeshSmoothing.cpp
     src/SurfaceExtractor.cpp
+    src/SurfaceModule.cpp
     src/SurfaceSettings.cpp)

@@ -18,6 +18,7 @@
 #include "SceneRunner.h"
 
 #include <minnaert/sph/Simulation.h>
+#include <minnaert/surface/SurfaceExtractor.h>
 
 using namespace mn;
 using namespace mn::app;
@@ -235,11 +236,19 @@ TEST_CASE("a resting pool's surface is smooth: the normals within 3 degrees of t
         while (runner.time() < 1.0 - 1e-9) runner.advanceFrame();
         const double smooth = restingSurfaceAngle(
             frame.build(runner, render::ViewMode::Surface, render::ParticleColoring::Phase, false).surface, scene);
-        Scene rawScene = scene;
-        rawScene.modules.surface.smoothing = 0;
-        FrameBuilder rawFrame(rawScene);
-        const double raw = restingSurfaceAngle(
-            rawFrame.build(runner, render::ViewMode::Surface, render::ParticleColoring::Phase, false).surface, scene);
+        // The same particles through an extractor without the smoothing.
+        surface::SurfaceConfig rawConfig = scene.modules.surface;
+        rawConfig.smoothing = 0;
+        surface::SurfaceExtractor rawExtractor(surface::makeSettings(rawConfig, scene.modules.sph.spacing));
+        const sph::ParticleView v = runner.simulation()->view();
+        std::vector<std::uint8_t> liquid(v.count);
+        for (std::size_t i = 0; i < v.count; ++i) liquid[i] = v.phase[i] == sph::kLiquid ? 1 : 0;
+        surface::Particles p;
+        p.positions = {v.position, v.count};
+        p.liquid = liquid;
+        surface::Mesh rawMesh;
+        rawExtractor.extract(runner.jobs(), p, rawMesh);
+        const double raw = restingSurfaceAngle(render::makeMeshView(rawMesh), scene);
         MESSAGE(std::string(name) << " at rest, 1 s: mean angle of the surface normals to the vertical " << smooth
                      << " deg (Marching Cubes mesh unsmoothed: " << raw << " deg)");
         CHECK(smooth <= 3.0);

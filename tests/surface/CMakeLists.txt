@@ -6,6 +6,7 @@ mn_add_test(test_surface
     DiffuseParticlesTest.cpp
     MeshExportTest.cpp
     MeshSmoothingTest.cpp
+    SurfaceModuleTest.cpp
   LIBS minnaert::surface
   LABELS surface)
 # the case-table test reads the module's private table header

@@ -13,8 +13,7 @@
 #include <minnaert/render/ParticleColors.h>
 #endif
 #if MN_HAVE_SURFACE
-#include <minnaert/surface/DiffuseParticles.h>
-#include <minnaert/surface/SurfaceExtractor.h>
+#include <minnaert/surface/SurfaceModule.h>
 #endif
 #if MN_HAVE_SPH
 #include <minnaert/sph/Simulation.h>
@@ -26,12 +25,7 @@ namespace mn::app {
 struct FrameBuilder::Impl {
     const Scene* scene = nullptr;
 #if MN_HAVE_SURFACE
-    std::unique_ptr<surface::SurfaceExtractor> extractor;
-    surface::Mesh mesh;
-    std::vector<std::uint8_t> liquid;
-    // Spray, foam and bubbles (surface.spray), stepped by the simulated time between builds.
-    std::unique_ptr<surface::DiffuseParticles> spray;
-    double sprayTime = -1;
+    std::size_t triangles = 0, diffuse = 0;
     std::vector<Vec3f> sprayPositions;
     std::vector<float> sprayOpacity;
 #endif
@@ -43,55 +37,16 @@ struct FrameBuilder::Impl {
 #endif
 };
 
-FrameBuilder::FrameBuilder(const Scene& scene) : impl_(std::make_unique<Impl>()) {
-    impl_->scene = &scene;
-#if MN_HAVE_SURFACE && MN_HAVE_SPH
-    if (scene.modules.surface.enabled)
-        impl_->extractor = std::make_unique<surface::SurfaceExtractor>(
-            surface::makeSettings(scene.modules.surface, scene.modules.sph.spacing));
-    if (scene.modules.surface.enabled && scene.modules.surface.spray.enabled)
-        impl_->spray = std::make_unique<surface::DiffuseParticles>(surface::makeDiffuseSettings(
-            scene.modules.surface.spray, scene.modules.sph.spacing, scene.modules.sph.gravity));
-#endif
-}
+FrameBuilder::FrameBuilder(const Scene& scene) : impl_(std::make_unique<Impl>()) { impl_->scene = &scene; }
 
 FrameBuilder::~FrameBuilder() = default;
 
 void FrameBuilder::advanceSpray(SceneRunner& runner) {
-    lastStepMs_ = 0;
 #if MN_HAVE_SPH && MN_HAVE_SURFACE
-    Impl& m = *impl_;
-    if (!m.spray) return;
-    const auto t0 = std::chrono::steady_clock::now();
-    const sph::Simulation& sim = *runner.simulation();
-    const sph::ParticleView v = sim.view();
-    const double now = sim.time();
-    if (now < m.sprayTime) m.spray->clear();  // the run started over
-    const float dt = m.sprayTime < 0 ? 0.0f : float(std::min(now - m.sprayTime, 0.1));
-    m.sprayTime = now;
-    if (dt > 0) {
-        MN_TRACE_ZONE(runner.jobs().trace(), "spray.step");
-        m.liquid.resize(v.count);
-        for (std::size_t i = 0; i < v.count; ++i) m.liquid[i] = v.phase[i] == sph::kLiquid ? 1 : 0;
-        const sph::ContainerConfig& cc = sim.config().container;
-        const sph::RigidTransform pose = const_cast<sph::Simulation&>(sim).container().transform();
-        surface::DiffuseInput in;
-        in.positions = {v.position, v.count};
-        in.velocities = {v.velocity, v.count};
-        in.liquid = m.liquid;
-        // Inside the container's walls, above its floor, below twice its height.
-        in.inside = [&cc, pose](Vec3f x) {
-            const Vec3f l = pose.applyInverse(x);
-            const float top = 2.0f * (cc.shape == sph::ContainerShape::Box ? cc.size.y : cc.height);
-            if (l.y < 0 || l.y > top) return false;
-            if (cc.shape == sph::ContainerShape::Box)
-                return std::abs(l.x) < 0.5f * cc.size.x && std::abs(l.z) < 0.5f * cc.size.z;
-            return l.x * l.x + l.z * l.z < cc.radius * cc.radius;
-        };
-        m.spray->step(runner.jobs(), in, dt);
-    }
-    lastStepMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    sprayMs_ += lastStepMs_;
+    surface::SurfaceModule* s = runner.surface();
+    if (!s || !s->spray()) return;
+    s->setSprayEnabled(true);  // its frame system steps it from the next frame on
+    sprayMs_ += s->takeSprayMs();
 #else
     (void)runner;
 #endif
@@ -105,7 +60,7 @@ double FrameBuilder::takeSprayMs() {
 
 std::size_t FrameBuilder::diffuseParticles() const {
 #if MN_HAVE_SURFACE
-    return impl_->spray ? impl_->spray->size() : 0;
+    return impl_->diffuse;
 #else
     return 0;
 #endif
@@ -113,7 +68,7 @@ std::size_t FrameBuilder::diffuseParticles() const {
 
 std::size_t FrameBuilder::triangles() const {
 #if MN_HAVE_SURFACE
-    return impl_->mesh.triangleCount();
+    return impl_->triangles;
 #else
     return 0;
 #endif
@@ -158,75 +113,52 @@ const render::FrameInput& FrameBuilder::build(SceneRunner& runner, render::ViewM
                                               render::ParticleColoring coloring, bool bubbles) {
     Impl& m = *impl_;
     m.input = {};
+    surfaceInBuildMs_ = 0;
 #if MN_HAVE_SPH
     const sph::Simulation& sim = *runner.simulation();
     const sph::ParticleView v = sim.view();
     const std::span<const Vec3f> positions(v.position, v.count);
 
-    // Liquid surface.
+    // Liquid surface (the surface module's mesh of this state) and spray.
 #if MN_HAVE_SURFACE
-    if (view != render::ViewMode::Particles && m.extractor) {
-        MN_TRACE_ZONE(runner.jobs().trace(), "surface.extract");
+    surface::SurfaceModule* sm = runner.surface();
+    if (view != render::ViewMode::Particles && sm) {
         const auto t0 = std::chrono::steady_clock::now();
-        m.liquid.resize(v.count);
-        for (std::size_t i = 0; i < v.count; ++i) m.liquid[i] = v.phase[i] == sph::kLiquid ? 1 : 0;
-        surface::Particles p;
-        p.positions = positions;
-        p.liquid = m.liquid;
-        // The free surface is not smoothed within one surface support radius of the
-        // container's walls (fully from two on), where smoothing would round the liquid's rim
-        // away from the glass; the liquid's face against a wall (normal towards it) is.
-        const sph::ContainerConfig& cc = sim.config().container;
-        const sph::RigidTransform pose = const_cast<sph::Simulation&>(sim).container().transform();
-        const float R = float(m.scene->modules.surface.kernelRadius) * m.scene->modules.sph.spacing;
-        p.smoothingScale = [&cc, pose, R](Vec3f x, Vec3f n) {
-            const Vec3f l = pose.applyInverse(x), ln = pose.rotateInverse(n);
-            float side;
-            Vec3f out;  // the nearest side wall's outward normal
-            if (cc.shape == sph::ContainerShape::Box) {
-                const float dx = 0.5f * cc.size.x - std::abs(l.x), dz = 0.5f * cc.size.z - std::abs(l.z);
-                side = std::min(dx, dz);
-                out = dx < dz ? Vec3f{l.x < 0 ? -1.0f : 1.0f, 0, 0} : Vec3f{0, 0, l.z < 0 ? -1.0f : 1.0f};
-            } else {
-                const float r = std::sqrt(l.x * l.x + l.z * l.z);
-                side = cc.radius - r;
-                out = r > 0 ? Vec3f{l.x / r, 0, l.z / r} : Vec3f{1, 0, 0};
-            }
-            const float facing = std::max(dot(ln, out), 0.0f);
-            return std::max(std::clamp((side - R) / R, 0.0f, 1.0f), facing * facing);
-        };
-        m.extractor->extract(runner.jobs(), p, m.mesh);
-        surfaceMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        const surface::ExtractionStats& es = m.extractor->stats();
+        const surface::Mesh& mesh = sm->currentMesh(runner.jobs(), runner.engine().stepCount());
+        surfaceInBuildMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        surfaceMs_ = sm->lastExtractMs();
+        const surface::ExtractionStats& es = sm->extractor().stats();
         surfaceCost_ = {es.binMs, es.fieldMeshMs, es.mergeMs, es.smoothMs};
-        m.input.surface = render::makeMeshView(m.mesh);
+        m.input.surface = render::makeMeshView(mesh);
+        m.triangles = mesh.triangleCount();
     }
-    // Spray and foam, stepped to the simulation's time.
+    // Spray and foam as sprites (foam fades out over the last third of its life); the
+    // diffuse bubbles join the bubbles below.
     std::size_t diffuseBubbles = 0;
-    if (m.spray) {
+    const surface::DiffuseParticles* spray = sm ? sm->spray() : nullptr;
+    if (spray) {
         const auto t0 = std::chrono::steady_clock::now();
         advanceSpray(runner);
-        // Spray and foam as sprites (foam fades out over the last third of its life);
-        // the diffuse bubbles join the bubbles below.
         m.sprayPositions.clear();
         m.sprayOpacity.clear();
-        const auto kinds = m.spray->kinds();
+        const auto kinds = spray->kinds();
         for (std::size_t i = 0; i < kinds.size(); ++i) {
             if (kinds[i] == surface::DiffuseKind::Bubble) {
                 ++diffuseBubbles;
                 continue;
             }
-            m.sprayPositions.push_back(m.spray->positions()[i]);
+            m.sprayPositions.push_back(spray->positions()[i]);
             m.sprayOpacity.push_back(kinds[i] == surface::DiffuseKind::Spray
                                          ? 0.5f
-                                         : 0.8f * std::min(1.0f, 3.0f * m.spray->lifeFraction(i)));
+                                         : 0.8f * std::min(1.0f, 3.0f * spray->lifeFraction(i)));
         }
+        m.diffuse = spray->size();
         m.input.spray.positions = m.sprayPositions;
         m.input.spray.opacity = m.sprayOpacity;
         m.input.spray.radius = float(m.scene->modules.surface.spray.radius);
         m.input.spray.depthBias = m.scene->modules.sph.spacing;
         buildSprayMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        sprayMs_ += buildSprayMs_ - lastStepMs_;
+        sprayMs_ += buildSprayMs_;
     }
 #endif
     // Particles.
@@ -260,12 +192,12 @@ const render::FrameInput& FrameBuilder::build(SceneRunner& runner, render::ViewM
             m.bubbleCenters[i] = {c[3 * i], c[3 * i + 1], c[3 * i + 2]};
         m.bubbleRadii = runner.bubbles()->bubbleRadii();
 #if MN_HAVE_SURFACE
-        if (m.spray && diffuseBubbles > 0) {
+        if (spray && diffuseBubbles > 0) {
             const float r = float(m.scene->modules.surface.spray.radius);
-            const auto kinds = m.spray->kinds();
+            const auto kinds = spray->kinds();
             for (std::size_t i = 0; i < kinds.size(); ++i)
                 if (kinds[i] == surface::DiffuseKind::Bubble) {
-                    m.bubbleCenters.push_back(m.spray->positions()[i]);
+                    m.bubbleCenters.push_back(spray->positions()[i]);
                     m.bubbleRadii.push_back(r);
                 }
         }

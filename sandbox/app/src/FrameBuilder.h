@@ -31,7 +31,10 @@ public:
     // World bounds of the container at rest and the drops' starting spheres (for framing
     // the camera).
     void bounds(Vec3f& lo, Vec3f& hi) const;
+    // The last extraction's wall time [ms] (in the engine's frame systems, or in build() when
+    // the frame did not want the mesh), and the part of it inside the last build().
     double lastSurfaceMs() const { return surfaceMs_; }
+    double lastSurfaceInBuildMs() const { return surfaceInBuildMs_; }
     // The last surface extraction's stages [ms] (SurfaceExtractor's ExtractionStats).
     struct SurfaceCost {
         double binMs = 0, fieldMeshMs = 0, mergeMs = 0, smoothMs = 0;
@@ -40,8 +43,9 @@ public:
     std::size_t triangles() const;
     // Diffuse particles (spray, foam, bubbles: surface.spray) alive.
     std::size_t diffuseParticles() const;
-    // Steps them to the simulation's time (build() does too; call it after every frame of
-    // the run so they follow the liquid between pictures).
+    // Turns on the surface module's spray system (it steps them every frame from the next
+    // one on, so they follow the liquid between pictures) and collects its cost; build()
+    // does too.
     void advanceSpray(SceneRunner& runner);
     // Their cost [ms] since the last call (steps and gathering for the picture), and the
     // part of it inside the last build().
@@ -60,8 +64,8 @@ public:
 
 private:
     std::unique_ptr<Impl> impl_;
-    double surfaceMs_ = 0;
-    double sprayMs_ = 0, buildSprayMs_ = 0, lastStepMs_ = 0;
+    double surfaceMs_ = 0, surfaceInBuildMs_ = 0;
+    double sprayMs_ = 0, buildSprayMs_ = 0;
     SurfaceCost surfaceCost_;
 };
 

@@ -61,7 +61,7 @@ public:
             cost_.add("surface.smooth", s.smoothMs);
         }
         cost_.add("spray", builder_.takeSprayMs());
-        cost_.add("build", std::max(0.0, ms(t0, t1) - surface - builder_.lastBuildSprayMs()));
+        cost_.add("build", std::max(0.0, ms(t0, t1) - builder_.lastSurfaceInBuildMs() - builder_.lastBuildSprayMs()));
         cost_.add("render", ms(t1, t2));
         cost_.add("capture", ms(t2, t3));
         cost_.add("png", ms(t3, t4));

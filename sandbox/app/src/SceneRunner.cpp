@@ -21,6 +21,9 @@
 #if MN_HAVE_AUDIO && MN_HAVE_BUBBLES && MN_HAVE_SPH
 #include <minnaert/audio/VoiceModule.h>
 #endif
+#if MN_HAVE_SURFACE && MN_HAVE_SPH
+#include <minnaert/surface/SurfaceModule.h>
+#endif
 
 namespace mn::app {
 
@@ -44,6 +47,7 @@ void SceneRunner::build() {
     if (audio_) audio_->stop();
     if (sound_) sound_->attach(nullptr);  // its voice module goes with the engine
     bubbles_.reset();
+    surface_ = nullptr;
 #if MN_HAVE_SPH
     twoPhaseModule_ = nullptr;
     sphModule_ = nullptr;
@@ -85,6 +89,9 @@ void SceneRunner::build() {
         // Frame system audio.voices: the bubble events' voices into the stream's ring.
         if (bubbleModule && sound_->stream()) voices = &engine_->emplaceModule<audio::VoiceModule>(*sound_->stream());
 #endif
+#if MN_HAVE_SURFACE && MN_HAVE_SPH
+        if (scene_.modules.surface.enabled) addSurface();
+#endif
         engine_->build();
 #if MN_HAVE_SPH
         twoPhaseModule_->initialize(*jobs_);  // container, fluid blocks, air seeding, forces
@@ -106,6 +113,50 @@ void SceneRunner::build() {
     densityErrorSum_ = densityErrorMax_ = 0;
     densitySamples_ = 0;
 }
+
+#if MN_HAVE_SURFACE && MN_HAVE_SPH
+// Frame systems surface.extract and surface.spray, with the container as the sph module has it.
+void SceneRunner::addSurface() {
+    const float spacing = scene_.modules.sph.spacing;
+    std::optional<surface::DiffuseSettings> spray;
+    if (scene_.modules.surface.spray.enabled)
+        spray = surface::makeDiffuseSettings(scene_.modules.surface.spray, spacing, scene_.modules.sph.gravity);
+    surface_ = &engine_->emplaceModule<surface::SurfaceModule>(surface::makeSettings(scene_.modules.surface, spacing),
+                                                               spray);
+    const sph::ContainerConfig* cc = &sim_->config().container;
+    sph::Simulation* sim = sim_;
+    // The free surface is not smoothed within one surface support radius of the container's
+    // walls (fully from two on), where smoothing would round the liquid's rim away from the
+    // glass; the liquid's face against a wall (normal towards it) is.
+    const float R = float(scene_.modules.surface.kernelRadius) * spacing;
+    surface_->setSmoothingScale([cc, sim, R](Vec3f x, Vec3f n) {
+        const sph::RigidTransform& pose = sim->container().transform();
+        const Vec3f l = pose.applyInverse(x), ln = pose.rotateInverse(n);
+        float side;
+        Vec3f out;  // the nearest side wall's outward normal
+        if (cc->shape == sph::ContainerShape::Box) {
+            const float dx = 0.5f * cc->size.x - std::abs(l.x), dz = 0.5f * cc->size.z - std::abs(l.z);
+            side = std::min(dx, dz);
+            out = dx < dz ? Vec3f{l.x < 0 ? -1.0f : 1.0f, 0, 0} : Vec3f{0, 0, l.z < 0 ? -1.0f : 1.0f};
+        } else {
+            const float r = std::sqrt(l.x * l.x + l.z * l.z);
+            side = cc->radius - r;
+            out = r > 0 ? Vec3f{l.x / r, 0, l.z / r} : Vec3f{1, 0, 0};
+        }
+        const float facing = std::max(dot(ln, out), 0.0f);
+        return std::max(std::clamp((side - R) / R, 0.0f, 1.0f), facing * facing);
+    });
+    // Spray lives inside the container's walls, above its floor, below twice its height.
+    surface_->setInside([cc, sim](Vec3f x) {
+        const Vec3f l = sim->container().transform().applyInverse(x);
+        const float top = 2.0f * (cc->shape == sph::ContainerShape::Box ? cc->size.y : cc->height);
+        if (l.y < 0 || l.y > top) return false;
+        if (cc->shape == sph::ContainerShape::Box)
+            return std::abs(l.x) < 0.5f * cc->size.x && std::abs(l.z) < 0.5f * cc->size.z;
+        return l.x * l.x + l.z * l.z < cc->radius * cc->radius;
+    });
+}
+#endif
 
 void SceneRunner::reset() { build(); }
 

@@ -42,6 +42,9 @@ namespace mn::bubbles {
 class BubblePipeline;
 struct BubbleEvent;
 }
+namespace mn::surface {
+class SurfaceModule;
+}
 
 namespace mn::app {
 
@@ -111,9 +114,13 @@ public:
     sph::Simulation* simulation() { return sim_; }
     const sph::Simulation* simulation() const { return sim_; }
 #endif
+    // The surface module's frame systems (surface.extract, surface.spray), null when the
+    // scene has no surface; a host that draws asks it for the mesh and the spray.
+    surface::SurfaceModule* surface() { return surface_; }
 
 private:
     void build();
+    void addSurface();
     void afterFrame();
     void stepOnce(float dt);  // one engine step (SPH systems, then twophase.afterStep)
     Scene scene_;
@@ -128,6 +135,7 @@ private:
     sph::Simulation* sim_ = nullptr;
     sph::twophase::TwoPhaseModule* twoPhaseModule_ = nullptr;
 #endif
+    surface::SurfaceModule* surface_ = nullptr;
     std::unique_ptr<Plausibility> plausibility_;
     std::function<void()> stepHook_;
     std::vector<BubbleEventRow> frameEvents_;

@@ -28,6 +28,9 @@
 #include "BubblePipeline.h"
 
 #include "FrameBuilder.h"
+#if MN_HAVE_SURFACE && MN_HAVE_SPH
+#include <minnaert/surface/SurfaceModule.h>
+#endif
 #include "WindowUi.h"
 #endif
 
@@ -249,6 +252,10 @@ private:
 
             const auto t0 = Clock::now();
             const double simBefore = runner_->time();
+#if MN_HAVE_SURFACE && MN_HAVE_SPH
+            // Every frame is drawn: the surface comes out of the engine's frame systems.
+            if (runner_->surface()) runner_->surface()->setMeshWanted(ui_.view != int(render::ViewMode::Particles));
+#endif
             try {
                 if (ui_.playing) {
                     moveContainer(runner_->frameDt());
