@@ -240,7 +240,7 @@ int main(int argc, char** argv) {
             for (const char* solver : {"wcsph", "dfsph"})
                 print(rows.emplace_back(simBench(damBreak(simSpacing, solver), "dam_break_sim", 2, simSeconds, true)));
         // The reference library's dam break with its settings, stepped as it steps (no frame
-        // ends): the figure to set against its 38 s per simulated second (docs/SPH.md).
+        // ends): the figure to set against its 41 s per simulated second (shared/anchors.csv).
         if (referenceSeconds > 0)
             print(rows.emplace_back(simBench(sceneFile("dam_break_reference.json"), "reference_dam_break_sim", 2,
                                              referenceSeconds, false)));

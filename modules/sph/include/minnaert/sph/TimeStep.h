@@ -1,6 +1,6 @@
 #pragma once
 // Adaptive time step: the smallest of
-//   CFL         dt <= cfl * h / v_max                      (fastest particle)
+//   CFL         dt <= cfl * spacing / v_max                (fastest particle)
 //   force       dt <= forceFactor * sqrt(h / a_max)        (Monaghan 1992)
 //   gravity     dt <= gravityFactor * sqrt(spacing / |g|)  (the pressure solve's settling, measured)
 //   viscosity   dt <= viscosityFactor * h^2 rho0 / mu      (explicit diffusion)
