@@ -9,7 +9,8 @@ PNG charts (and SVG with --svg) into CHART_DIR:
   error_vs_cost      error against cost (wall s per simulated s, 2 threads) per case
                      and metric, Pareto front drawn, the default settings ringed
   stability_map      solver x time-step factor x liquid/air density ratio, coloured
-                     by verdict, the default cell framed
+                     by verdict, the default cell framed; a row per case (rising
+                     bubble, resting pool)
   scaling            time per particle-step against particles, 1 and 2 threads; speed-up
   sound_accuracy     oscillator error (dB) against cost per voice; radius rules' error
   knobs              cost of the same scene with each knob off
@@ -47,7 +48,7 @@ METADATA_SVG = {"Date": None, "Creator": None}
 
 SOLVER_COLOURS = {"wcsph": "#1f77b4", "tait": "#2ca02c", "dfsph": "#d62728"}
 VERDICT_COLOURS = {"stable": "#8fd18f", "nan": "#e34a33", "escape": "#fdbb84",
-                   "runaway_energy": "#fc8d59", "stalled": "#bdbdbd"}
+                   "runaway_energy": "#fc8d59", "stalled": "#bdbdbd", "restless": "#9e9ac8"}
 
 
 def read(path):
@@ -145,32 +146,37 @@ def chart_error_vs_cost(rows, out_dir):
 
 
 def chart_stability(rows, out_dir):
+    scenes = list(dict.fromkeys(r.get("scene", "bubble") for r in rows))
     solvers = list(dict.fromkeys(r["solver"] for r in rows))
     factors = sorted({num(r["dt_factor"]) for r in rows})
     ratios = sorted({num(r["density_ratio"]) for r in rows})
-    fig, axes = plt.subplots(1, len(solvers), figsize=(3.8 * len(solvers), 3.4), squeeze=False)
-    for ax, solver in zip(axes.flat, solvers):
-        for r in rows:
-            if r["solver"] != solver:
-                continue
-            x, y = factors.index(num(r["dt_factor"])), ratios.index(num(r["density_ratio"]))
-            ax.add_patch(plt.Rectangle((x - 0.5, y - 0.5), 1, 1, color=VERDICT_COLOURS.get(r["verdict"], "white")))
-            label = {"stable": "ok", "nan": "NaN", "escape": "esc", "runaway_energy": "E!", "stalled": "slow"}
-            ax.text(x, y, label.get(r["verdict"], "?"), ha="center", va="center", fontsize=7)
-            if r.get("is_default") == "1":
-                ax.add_patch(plt.Rectangle((x - 0.47, y - 0.47), 0.94, 0.94, fill=False, lw=2.2, ec="black"))
-        ax.set_xlim(-0.5, len(factors) - 0.5)
-        ax.set_ylim(-0.5, len(ratios) - 0.5)
-        ax.set_xticks(range(len(factors)), [f"{f:g}" for f in factors])
-        ax.set_yticks(range(len(ratios)), [f"{q:.4g}" for q in ratios])
-        ax.set_xlabel("time-step factor (1 = default limits)")
-        ax.set_ylabel("liquid/air density ratio")
-        ax.set_title(solver)
+    fig, axes = plt.subplots(len(scenes), len(solvers), figsize=(3.8 * len(solvers), 3.0 * len(scenes) + 0.5),
+                             squeeze=False)
+    titles = {"bubble": "rising bubble", "rest": "resting pool (calm after 0.5 s)"}
+    label = {"stable": "ok", "nan": "NaN", "escape": "esc", "runaway_energy": "E!", "stalled": "slow",
+             "restless": "moves"}
+    for row, scene in enumerate(scenes):
+        for ax, solver in zip(axes[row], solvers):
+            for r in rows:
+                if r["solver"] != solver or r.get("scene", "bubble") != scene:
+                    continue
+                x, y = factors.index(num(r["dt_factor"])), ratios.index(num(r["density_ratio"]))
+                ax.add_patch(plt.Rectangle((x - 0.5, y - 0.5), 1, 1, color=VERDICT_COLOURS.get(r["verdict"], "white")))
+                ax.text(x, y, label.get(r["verdict"], "?"), ha="center", va="center", fontsize=7)
+                if r.get("is_default") == "1":
+                    ax.add_patch(plt.Rectangle((x - 0.47, y - 0.47), 0.94, 0.94, fill=False, lw=2.2, ec="black"))
+            ax.set_xlim(-0.5, len(factors) - 0.5)
+            ax.set_ylim(-0.5, len(ratios) - 0.5)
+            ax.set_xticks(range(len(factors)), [f"{f:g}" for f in factors])
+            ax.set_yticks(range(len(ratios)), [f"{q:.4g}" for q in ratios])
+            ax.set_xlabel("time-step factor (1 = default limits)")
+            ax.set_ylabel("liquid/air density ratio")
+            ax.set_title(f"{solver}: {titles.get(scene, scene)}")
     handles = [plt.Rectangle((0, 0), 1, 1, color=c, label=v) for v, c in VERDICT_COLOURS.items()]
     handles.append(plt.Rectangle((0, 0), 1, 1, fill=False, lw=2, ec="black", label="default"))
     fig.legend(handles=handles, loc="lower center", ncol=len(handles), frameon=False)
-    fig.suptitle("Stability map (rising bubble)")
-    fig.tight_layout(rect=(0, 0.08, 1, 0.95))
+    fig.suptitle("Stability map")
+    fig.tight_layout(rect=(0, 0.06, 1, 0.96))
     save(fig, out_dir, "stability_map")
 
 
@@ -531,10 +537,16 @@ def page_tables(d):
     if d.get("stability"):
         rows = d["stability"]
         unstable = [r for r in rows if r["verdict"] != "stable"]
-        t["stability"] = (f"{len(rows) - len(unstable)} of {len(rows)} cells stable. Unstable cells:\n\n" +
-                          table(["solver", "dt factor", "density ratio", "verdict", "reason"],
-                                [[r["solver"], fmt(r["dt_factor"]), fmt(r["density_ratio"], 4), r["verdict"],
-                                  r["reason"].replace("|", "/")] for r in unstable])
+        counts = []
+        for scene in dict.fromkeys(r.get("scene", "bubble") for r in rows):
+            sel = [r for r in rows if r.get("scene", "bubble") == scene]
+            counts.append(f"{scene}: {sum(r['verdict'] == 'stable' for r in sel)} of {len(sel)}")
+        default = [f"{r.get('scene', 'bubble')} {r['verdict']}" for r in rows if r.get("is_default") == "1"]
+        t["stability"] = (f"Stable cells: {'; '.join(counts)}. The default cell (dfsph, factor 1, 829): "
+                          f"{', '.join(default) or '-'}. Unstable cells:\n\n" +
+                          table(["case", "solver", "dt factor", "density ratio", "verdict", "reason"],
+                                [[r.get("scene", "bubble"), r["solver"], fmt(r["dt_factor"]), fmt(r["density_ratio"], 4),
+                                  r["verdict"], r["reason"].replace("|", "/")] for r in unstable])
                           if unstable else f"All {len(rows)} cells stable.")
     if d.get("scaling"):
         t["scaling"] = table(["solver", "particles", "threads", "ms / step", "us / particle-step", "speed-up",

@@ -41,20 +41,24 @@ double potentialEnergy(sph::Simulation& sim) {
 struct StateSummary {
     double kinetic = 0;
     double maxSpeed = 0;  // NaN when any velocity is not finite
+    double liquidKinetic = 0, maxLiquidSpeed = 0;
 };
 StateSummary summarize(sph::Simulation& sim) {
     const sph::ParticleView P = sim.view();
     const auto& phases = sim.config().phases;
     StateSummary s;
-    double v2max = 0;
+    double v2max = 0, v2liquid = 0;
     bool finite = true;
     for (std::size_t i = 0; i < P.count; ++i) {
         const double v2 = lengthSquared(P.velocity[i]);
         finite = finite && std::isfinite(v2);
-        s.kinetic += 0.5 * phases[P.phase[i]].particleMass * v2;
+        const double e = 0.5 * phases[P.phase[i]].particleMass * v2;
+        s.kinetic += e;
         v2max = std::max(v2max, v2);
+        if (P.phase[i] == sph::kLiquid) s.liquidKinetic += e, v2liquid = std::max(v2liquid, v2);
     }
     s.maxSpeed = finite ? std::sqrt(v2max) : NAN;
+    s.maxLiquidSpeed = finite ? std::sqrt(v2liquid) : NAN;
     return s;
 }
 
@@ -130,7 +134,7 @@ bool isNonFiniteMessage(const std::string& m) {
 
 }  // namespace
 
-CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep) {
+CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep, const std::function<bool()>& done) {
     CaseResult R;
     R.spec = spec;
     const nlohmann::json scene = sceneJson(spec);
@@ -153,7 +157,15 @@ CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep) {
     std::unique_ptr<JobSystem> jobs = makeJobSystem(spec.threads);
     sph::Simulation sim(config);
     sph::twophase::TwoPhase twoPhase(sim, air);
-    StabilityClassifier classifier(sceneBudget(spec));
+    StabilityCriteria criteria;
+    if (spec.settleTime > 0) {
+        // Rest check: calm when no liquid particle moves faster than calmSpeed after the
+        // settle time; its energy has decayed below that of the whole liquid at 5 mm/s.
+        criteria.settleTime = spec.settleTime;
+        criteria.calmSpeed = spec.calmSpeed;
+        criteria.calmEnergy = 0.5 * sceneBudget(spec).mass * 5e-3 * 5e-3;
+    }
+    StabilityClassifier classifier(sceneBudget(spec), criteria);
 
 #if MN_SWEEP_HAVE_BUBBLES
     std::unique_ptr<bubbles::BubbleClusterer> clusterer;
@@ -195,9 +207,10 @@ CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep) {
         R.energyStart = kineticEnergy(sim) + potentialEnergy(sim);
         const Clock::time_point wall0 = Clock::now();
         double t = 0;
-        while (spec.duration - t > 1e-9 && classifier.stable()) {
+        bool finished = false;
+        while (spec.duration - t > 1e-9 && classifier.stable() && !finished) {
             const double frameEnd = std::min(spec.duration, t + spec.frame);
-            while (frameEnd - sim.time() > 1e-9 && classifier.stable()) {
+            while (frameEnd - sim.time() > 1e-9 && classifier.stable() && !finished) {
                 const Clock::time_point s0 = Clock::now();
                 const std::size_t n = sim.particleCount();
                 // TwoPhase::stepAdaptive with the factor: nextTimeStep, step, afterStep.
@@ -210,6 +223,7 @@ CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep) {
                 particleSteps += double(n);
                 const Clock::time_point o0 = Clock::now();
                 if (onStep) onStep(sim);
+                if (done) finished = done();
                 observerSeconds += secondsSince(o0);
                 const sph::Diagnostics& d = sim.diagnostics();
                 StepSample sample;
@@ -222,6 +236,8 @@ CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep) {
                 sample.kineticEnergy = st.kinetic;
                 sample.maxSpeed = st.maxSpeed;
                 sample.lost = d.lost;
+                sample.liquidKineticEnergy = st.liquidKinetic;
+                sample.maxLiquidSpeed = st.maxLiquidSpeed;
                 classifier.observe(sample);
                 if (hydrostatic && sim.time() >= 0.5 * spec.duration) {
                     const Clock::time_point h0 = Clock::now();
@@ -271,12 +287,14 @@ CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep) {
 #endif
         }
         R.wallSeconds = secondsSince(wall0) - observerSeconds;
+        if (!finished) classifier.finish();
     } catch (const sph::SimulationError& e) {
         classifier.observeError(e.what(), isNonFiniteMessage(e.what()));
     }
 
     R.verdict = classifier.verdict();
     R.reason = classifier.reason();
+    if (spec.settleTime > 0) R.calmMaxSpeed = classifier.calmMaxSpeed();
     R.simulatedSeconds = sim.time();
     R.steps = sim.stepCount();
     R.particles = sim.particleCount();

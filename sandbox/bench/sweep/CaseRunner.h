@@ -51,12 +51,15 @@ struct CaseResult {
     std::uint64_t subgridSpawned = 0;  // sub-grid bubble Created events
     double bubblesMs = 0, surfaceMs = 0;  // per-frame systems, summed [ms]
     std::size_t surfaceTriangles = 0;     // last frame
+    double calmMaxSpeed = NAN;      // rest check: the liquid's largest speed after spec.settleTime [m/s]
 };
 
 // Called after every step with the stepped simulation (a case's own measurement,
 // e.g. a dam break's front against time); outside the timed region.
 using StepObserver = std::function<void(const sph::Simulation&)>;
 
-CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep = {});
+// `done`, when given, is asked after every step: true ends the run there (a case that
+// has measured what it needs); the simulated time is then less than spec.duration.
+CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep = {}, const std::function<bool()>& done = {});
 
 }  // namespace mn::bench

@@ -12,7 +12,7 @@ namespace mn::bench {
 using nlohmann::json;
 
 const std::vector<std::string>& sceneNames() {
-    static const std::vector<std::string> names{"tank", "dambreak", "bubble", "drop"};
+    static const std::vector<std::string> names{"tank", "dambreak", "bubble", "drop", "rest"};
     return names;
 }
 
@@ -64,6 +64,12 @@ Geometry geometry(const std::string& scene) {
     if (scene == "bubble") {
         Geometry g{0.08, 0.12, 0.08, -0.04, 0.04, 0.10, -0.04, 0.04};
         g.airY = 0.035;
+        g.airR = 0.015;
+        return g;
+    }
+    if (scene == "rest") {
+        Geometry g{0.12, 0.16, 0.12, -0.06, 0.06, 0.08, -0.06, 0.06};
+        g.airY = 0.03;
         g.airR = 0.015;
         return g;
     }
@@ -123,11 +129,11 @@ json sceneJson(const CaseSpec& s) {
     if (g.dropR > 0)
         scene["drops"] = json::array(
             {json{{"center", {0.0, g.dropY, 0.0}}, {"radius", g.dropR}, {"velocity", {0.0, g.dropV, 0.0}}, {"time", 0.0}}});
-    const bool twoPhase = s.air && (s.scene == "bubble" || s.scene == "drop");
+    const bool twoPhase = s.air && (s.scene == "bubble" || s.scene == "drop" || s.scene == "rest");
     if (twoPhase) {
         json air{{"enabled", true}, {"restDensity", airDensity(s)}};
         if (g.airR > 0) air["blocks"] = json::array({json{{"shape", "sphere"}, {"center", {0.0, g.airY, 0.0}}, {"radius", g.airR}}});
-        if (s.scene == "drop") air["entrainment"] = {{"enabled", true}};
+        if (s.scene == "drop" || s.scene == "rest") air["entrainment"] = {{"enabled", true}};
         scene["air"] = air;
     }
     return scene;

@@ -12,6 +12,10 @@
 //   drop      a 1.2 cm drop falling at 1.5 m/s from 9 cm into a 0.12 x 0.12 x 0.12 m
 //             pool filled 5 cm deep, entraining air; error = bubble count and radius
 //             against a finer run
+//   rest      a pool nobody disturbs: a 0.12 x 0.16 x 0.12 m box filled 8 cm deep with a
+//             1.5 cm ball of trapped air 3 cm above the floor, entrainment on; the air
+//             rises and leaves, and the pool must then calm (the stability map's rest
+//             check, CaseSpec::settleTime)
 // A case may instead name a scene file (CaseSpec::sceneFile, the validation cases
 // of scenes/validation/): the file is read as it stands, with its spacing and
 // solver method replaced by the spec's; its energy budget, liquid height and
@@ -28,7 +32,7 @@
 namespace mn::bench {
 
 struct CaseSpec {
-    std::string scene = "tank";   // tank | dambreak | bubble | drop, or a label when sceneFile is set
+    std::string scene = "tank";   // tank | dambreak | bubble | drop | rest, or a label when sceneFile is set
     std::string sceneFile;        // a scene JSON file to run instead of the built-in case
     bool hydrostatic = false;     // measure the hydrostatic pressure error (always for "tank")
     std::string solver = "dfsph"; // a name of mn::sph::pressureSolverNames()
@@ -44,6 +48,8 @@ struct CaseSpec {
     bool surface = false;         // extract the liquid surface every frame
     double frame = 1.0 / 60.0;    // [s] frame for per-frame systems
     double wallLimit = 120;       // [s] stop a run slower than this (verdict "stalled")
+    double settleTime = 0;        // > 0: rest check from this time on (verdict "restless"; StabilityClassifier.h)
+    double calmSpeed = 0.05;      // [m/s] rest check: the liquid's largest speed allowed after settleTime
 };
 
 const std::vector<std::string>& sceneNames();
@@ -61,5 +67,8 @@ double containerLength(const CaseSpec& spec);
 // Liquid rest density of every case [kg/m^3].
 inline constexpr double kLiquidRestDensity = 998.2;
 inline constexpr double kAirRestDensity = 1.204;
+// The rest case's check: calm from kRestSettleTime on, over a run of kRestDuration [s].
+inline constexpr double kRestSettleTime = 0.5;
+inline constexpr double kRestDuration = 1.0;
 
 }  // namespace mn::bench

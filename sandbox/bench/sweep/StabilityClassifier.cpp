@@ -13,6 +13,7 @@ const char* verdictName(Verdict v) {
         case Verdict::Escape: return "escape";
         case Verdict::RunawayEnergy: return "runaway_energy";
         case Verdict::Stalled: return "stalled";
+        case Verdict::Restless: return "restless";
     }
     return "?";
 }
@@ -60,6 +61,38 @@ Verdict StabilityClassifier::observe(const StepSample& s) {
         char why[128];
         std::snprintf(why, sizeof why, "max speed %.3g m/s above %.3g m/s", s.maxSpeed, speedLimit);
         fail(Verdict::RunawayEnergy, s, why);
+        return verdict_;
+    }
+    if (criteria_.settleTime > 0 && s.time >= criteria_.settleTime && std::isfinite(s.maxLiquidSpeed)) {
+        calmMaxSpeed_ = std::max(calmMaxSpeed_, s.maxLiquidSpeed);
+        calmEnergy_.push_back({s.time, s.liquidKineticEnergy});
+        if (s.maxLiquidSpeed > criteria_.calmSpeed) {
+            char why[160];
+            std::snprintf(why, sizeof why, "liquid moves at %.3g m/s after the settle time %.3g s (calm: <= %.3g m/s)",
+                          s.maxLiquidSpeed, criteria_.settleTime, criteria_.calmSpeed);
+            fail(Verdict::Restless, s, why);
+        }
+    }
+    return verdict_;
+}
+
+Verdict StabilityClassifier::finish() {
+    if (verdict_ != Verdict::Stable || !(criteria_.settleTime > 0)) return verdict_;
+    if (calmEnergy_.size() < 4) {
+        fail(Verdict::Restless, last_, "the run ended before the rest check's settle time");
+        return verdict_;
+    }
+    // Mean liquid kinetic energy over the first and the last half of the time after settling.
+    const double tMid = 0.5 * (calmEnergy_.front().first + calmEnergy_.back().first);
+    double a = 0, b = 0;
+    int na = 0, nb = 0;
+    for (const auto& [t, e] : calmEnergy_) (t < tMid ? (a += e, ++na) : (b += e, ++nb));
+    a /= std::max(na, 1), b /= std::max(nb, 1);
+    if (b > a && b > criteria_.calmEnergy) {
+        char why[160];
+        std::snprintf(why, sizeof why, "liquid kinetic energy does not decay after the settle time (%.3g J -> %.3g J)",
+                      a, b);
+        fail(Verdict::Restless, last_, why);
     }
     return verdict_;
 }

@@ -91,7 +91,9 @@ int main(int argc, char** argv) {
                 spec.hydrostatic = true;
             }
             spec.bubbles = spec.scene == "bubble" || spec.scene == "drop";
+            if (spec.scene == "rest") spec.settleTime = mn::bench::kRestSettleTime * spec.duration / mn::bench::kRestDuration;
             const mn::bench::CaseResult r = mn::bench::runCase(spec);
+            if (spec.settleTime > 0) std::cout << "rest check from " << spec.settleTime << " s\n";
             std::cout << "particles " << r.particles << " (air " << r.air << "), steps " << r.steps << ", mean dt "
                       << r.meanDt << " s, simulated " << r.simulatedSeconds << " s, cost " << r.costPerSimSecond
                       << " s/s, " << r.usPerParticleStep << " us/particle-step, iterations a step "
