@@ -35,7 +35,7 @@ CsvTable runStabilityMap(const SweepOptions& o) {
                         s.spacing = 0.01;  // 8 layers deep, the air 1.5 spacings in radius
                         s.duration = kRestDuration;
                         s.settleTime = kRestSettleTime;
-                        s.wallLimit = o.quick ? 20 : 60;
+                        s.wallLimit = o.quick ? 60 : 300;
                     } else {
                         s.spacing = o.quick ? 0.02 : 0.01;
                         s.duration = o.quick ? 0.05 : 0.2;
