@@ -22,6 +22,9 @@ PNG charts (and SVG with --svg) into CHART_DIR:
   validation_voices  rendered bubble voices measured from their WAV against Minnaert's
                      frequency, Devin's damping and the glide model, and the error
                      against the mixer's cost per voice (validation_voices.csv)
+  validation_rise    a resolved rising bubble against the spherical-cap terminal speed:
+                     centroid against time, speed against resolution, error against
+                     cost (validation_rise*.csv; rise_charts.py)
 With --page, the tables between <!-- BEGIN name --> and <!-- END name --> markers
 in that Markdown file are regenerated from the CSVs (the rest is left alone).
 A CSV_DIR written by `bench_sweep --only validation` fills the validation_*
@@ -41,6 +44,9 @@ import matplotlib.ticker
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import rise_charts  # noqa: E402
 
 plt.rcParams.update({"svg.hashsalt": "minnaert", "font.size": 8, "figure.dpi": 90})
 METADATA_PNG = {"Software": None}
@@ -683,7 +689,8 @@ def main():
     WRITE_SVG = args.svg
     names = ["machine", "sweep", "sweep_runs", "stability", "scaling", "sound_oscillator", "sound_radius", "knobs",
              "validation", "validation_profile", "validation_front", "validation_reference", "validation_order",
-             "validation_anchor", "validation_voices", "machine_voices"]
+             "validation_anchor", "validation_voices", "machine_voices", "validation_rise", "validation_rise_track",
+             "validation_rise_order"]
     d = {n: read(os.path.join(args.csv_dir, n + ".csv")) for n in names}
     if not any(d.values()):
         print(f"make_charts: no bench_sweep CSV in {args.csv_dir}", file=sys.stderr)
@@ -703,8 +710,12 @@ def main():
                          d["validation_order"], d["validation_anchor"], args.chart_dir)
     if d["validation_voices"]:
         chart_voices(d["validation_voices"], args.chart_dir)
+    if d["validation_rise"]:
+        rise_charts.chart_rise(d["validation_rise"], d["validation_rise_track"], save, args.chart_dir)
     if args.page:
-        update_page(args.page, page_tables(d))
+        tables = page_tables(d)
+        tables.update(rise_charts.rise_tables(d["validation_rise"], d["validation_rise_order"]))
+        update_page(args.page, tables)
     return 0
 
 

@@ -14,6 +14,7 @@
 
 #include "CaseRunner.h"
 #include "Csv.h"
+#include "RiseValidation.h"
 #include "Sections.h"
 #include "VoiceFit.h"
 
@@ -169,6 +170,41 @@ TEST_CASE("validation: rendered bubble voices ring at Minnaert's frequency and d
     CHECK(cheap == 6);
 }
 
+TEST_CASE("validation: a resolved bubble rises within 20 % of the spherical-cap terminal speed (Davies & Taylor, Collins)") {
+    // The quick form: the 6 cm bubble of rising_bubble.json at 15.8 mm spacing (3.8 spacings
+    // across, 13k particles) in a tank 6.3 bubble diameters wide. Measured 0.87 of U_ref.
+    const Runs r{parseCsv(quickTables().rise.toString())};
+    REQUIRE(r.data.rows.size() == 1);
+    const auto& row = r.data.rows[0];
+    auto num = [&](const char* name) { return std::stod(row[r.col(name)]); };
+    INFO("U " << num("u") << " m/s, U_inf " << num("u_inf") << " x wall " << num("wall_factor") << " = U_ref "
+              << num("u_ref") << "; d_e " << num("d_e") << " m, volume kept " << num("volume_kept") << ", "
+              << row[r.col("reason")]);
+    CHECK(row[r.col("verdict")] == "stable");
+    // The reference at the bubble's own size: d_e of the seeded air, Eo > 40 (cap regime),
+    // Collins' factor for d_e / D = 0.16.
+    CHECK(num("d_e") == doctest::Approx(0.06).epsilon(0.05));
+    CHECK(num("eotvos") > 40);
+    CHECK(num("u_inf") == doctest::Approx(0.711 * std::sqrt(9.81 * num("d_e"))).epsilon(1e-6));
+    CHECK(num("wall_factor") == doctest::Approx(1.13 * std::exp(-num("d_e") / 0.378)).epsilon(1e-6));
+    CHECK(num("window_steps") >= 10);
+    CHECK(num("u_over_u_ref") > 0.8);
+    CHECK(num("u_over_u_ref") < 1.2);
+    CHECK(num("volume_kept") > 0.8);  // the bubble holds together while it is measured
+    // The track for the chart: from the release to the window's top.
+    const CsvData track = parseCsv(quickTables().riseTrack.toString());
+    REQUIRE(track.rows.size() >= 20);
+    CHECK(std::stod(track.rows.back()[4]) >= num("window_high") - 0.02);
+}
+
+TEST_CASE("validation: the wall factor and the cap-bubble speed follow their published forms") {
+    CHECK(capBubbleSpeed(0.06) == doctest::Approx(0.711 * std::sqrt(9.81 * 0.06)));
+    CHECK(collinsWallFactor(0.01, 0.1) == 1.0);  // d / D < 0.125: no wall effect
+    CHECK(collinsWallFactor(0.03, 0.1) == doctest::Approx(1.13 * std::exp(-0.3)));
+    CHECK(std::isnan(collinsWallFactor(0.07, 0.1)));  // slug flow: another regime
+    CHECK(std::isnan(capBubbleSpeed(-1)));
+}
+
 TEST_CASE("validation: a missing or broken scene file is a clear error") {
     CaseSpec spec;
     spec.sceneFile = "/nonexistent/validation/tank.json";
@@ -196,12 +232,15 @@ TEST_CASE("validation: the chart script draws the validation chart and fills the
     t.reference.write((dir / "validation_reference.csv").string());
     t.order.write((dir / "validation_order.csv").string());
     t.voices.write((dir / "validation_voices.csv").string());
+    t.rise.write((dir / "validation_rise.csv").string());
+    t.riseTrack.write((dir / "validation_rise_track.csv").string());
     {
         std::ofstream page(dir / "page.md");
         page << "<!-- BEGIN validation_hydrostatic -->\n<!-- END validation_hydrostatic -->\n"
                 "<!-- BEGIN validation_dambreak -->\n<!-- END validation_dambreak -->\n"
                 "<!-- BEGIN validation_voices -->\n<!-- END validation_voices -->\n"
-                "<!-- BEGIN validation_voices_cost -->\n<!-- END validation_voices_cost -->\n";
+                "<!-- BEGIN validation_voices_cost -->\n<!-- END validation_voices_cost -->\n"
+                "<!-- BEGIN validation_rise -->\n<!-- END validation_rise -->\n";
     }
     const std::string cmd = py + " " + std::string(MN_SOURCE_DIR) + "/docs/charts/make_charts.py " + dir.string() + " " +
                             (dir / "charts").string() + " --page " + (dir / "page.md").string() + " > " +
@@ -213,6 +252,9 @@ TEST_CASE("validation: the chart script draws the validation chart and fills the
     const fs::path voices = dir / "charts" / "validation_voices.png";
     REQUIRE(fs::exists(voices));
     CHECK(fs::file_size(voices) > 1000);
+    const fs::path rise = dir / "charts" / "validation_rise.png";
+    REQUIRE(fs::exists(rise));
+    CHECK(fs::file_size(rise) > 1000);
     std::ifstream f(dir / "page.md");
     const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
     CHECK(text.find("| dfsph | 0.0146 | 1 | 1000 |") != std::string::npos);
@@ -220,5 +262,7 @@ TEST_CASE("validation: the chart script draws the validation chart and fills the
     // The voices' blocks: a row per default-oscillator voice, one per oscillator setting.
     CHECK(text.find("| devin | 0.1 | 1 |") != std::string::npos);
     CHECK(text.find("| none | 16 |") != std::string::npos);
+    // The rise block: the quick run's row, marked default.
+    CHECK(text.find("| dfsph | 0.0158 | 1 |") != std::string::npos);
     fs::remove_all(dir);
 }

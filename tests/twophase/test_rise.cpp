@@ -1,5 +1,5 @@
 // Air under water: a resolved bubble rises at the terminal speed of a spherical-cap bubble
-// (DFSPH, air in the projection); the weakly compressible solver's drag coupling lifts a
+// (DFSPH, air in the projection) within 20 %; the weakly compressible solver's drag coupling lifts a
 // ball of air to the surface too; a bubble at rest is at a higher pressure than the liquid
 // around it (Laplace).
 #include <doctest/doctest.h>
@@ -13,15 +13,17 @@
 using namespace mn;
 using namespace mn::sph;
 
-TEST_CASE("a resolved bubble rises at 55-110 % of the spherical-cap terminal speed (Davies & Taylor 1950)") {
-    // Equivalent diameter ~6 cm: Eotvos number rho g d^2 / sigma ~ 500 (> 40), the
+TEST_CASE("a resolved bubble rises within 20 % of the spherical-cap terminal speed (Davies & Taylor 1950, Collins 1967)") {
+    // Equivalent diameter ~6 cm: Eotvos number rho g d^2 / sigma ~ 480 (> 40), the
     // spherical-cap regime, where U = 0.711 sqrt(g d_e) (Davies & Taylor 1950; Clift, Grace &
     // Weber 1978, eq. 8-10) does not depend on viscosity or surface tension: it is the one
-    // correlation a bubble a few particles across can be held to.
+    // correlation a bubble a few particles across can be held to. The tank is 6.3 bubble
+    // diameters wide: Collins' (1967) wall factor 1.13 exp(-d_e / D) = 0.96 for d_e / D = 0.16
+    // (scenes/validation/rising_bubble.json; bench_sweep's validation case sweeps the spacing).
     TbbJobSystem jobs(2);
     test::PoolOptions o;
     o.spacing = 0.0126f;
-    o.width = 0.252f;
+    o.width = 0.378f;
     o.depth = 0.4f;
     o.height = 0.5f;
     o.air = R"({ "blocks": [ {"shape": "sphere", "center": [0, 0.08, 0], "radius": 0.03} ] })";
@@ -33,25 +35,34 @@ TEST_CASE("a resolved bubble rises at 55-110 % of the spherical-cap terminal spe
     for (std::size_t i = 0; i < scene.sim->view().count; ++i)
         if (scene.sim->view().phase[i] == kAir) volume += scene.twoPhase->columns().volume[i];
     const double de = 2.0 * std::cbrt(3.0 * volume / (4.0 * std::numbers::pi));
-    const double reference = 0.711 * std::sqrt(9.81 * de);
-    // The centroid's speed between 0.20 and 0.30 m (after the start, before the surface).
-    double t0 = -1, t1 = -1;
-    for (int f = 0; f < 120 && t1 < 0; ++f) {
-        scene.twoPhase->advance(jobs, 1.0 / 60);
-        REQUIRE(scene.sim->diagnostics().lost == 0);
-        REQUIRE(scene.diag().airCount > n0 / 2);  // the bubble holds together
-        const float y = scene.airCentroid().y;
-        if (t0 < 0 && y >= 0.20f) t0 = scene.sim->time();
-        if (t1 < 0 && y >= 0.30f) t1 = scene.sim->time();
+    const double wall = 1.13 * std::exp(-de / o.width);  // Collins 1967, 0.125 <= d_e / D <= 0.6
+    REQUIRE(de / o.width >= 0.125);
+    const double reference = 0.711 * std::sqrt(9.81 * de) * wall;
+    // The centroid's speed, step by step: the least-squares slope of its height against time
+    // from 2 d_e above the start (the wake has formed) to 1.5 d_e below the surface.
+    const double y0 = scene.airCentroid().y, lo = y0 + 2 * de, hi = o.depth - 1.5 * de;
+    double n = 0, st = 0, sy = 0, stt = 0, sty = 0;
+    bool crossed = false;
+    for (int f = 1; f <= 120 && !crossed; ++f) {  // frames of 1/60 s, as the app steps
+        while (f / 60.0 - scene.sim->time() > 1e-9 && !crossed) {
+            const float dt = scene.sim->nextTimeStep(jobs, float(f / 60.0 - scene.sim->time()));
+            scene.sim->step(jobs, dt);
+            scene.twoPhase->afterStep(jobs, dt);
+            REQUIRE(scene.sim->diagnostics().lost == 0);
+            REQUIRE(scene.diag().airCount > n0 / 2);  // the bubble holds together
+            const double t = scene.sim->time(), y = scene.airCentroid().y;
+            crossed = y >= hi;
+            if (y >= lo && !crossed) n += 1, st += t, sy += y, stt += t * t, sty += t * y;
+        }
     }
-    REQUIRE(t0 > 0);
-    REQUIRE(t1 > t0);
-    const double speed = 0.10 / (t1 - t0);
-    MESSAGE("bubble of " << n0 << " air particles, d_e " << de * 100 << " cm: rises at " << speed
-                         << " m/s; Davies & Taylor 0.711 sqrt(g d_e) = " << reference << " m/s");
-    // Measured 0.375 m/s (0.69) against 0.545 m/s; what holds it back: docs/TWOPHASE.md.
-    CHECK(speed > 0.55 * reference);
-    CHECK(speed < 1.1 * reference);
+    REQUIRE(crossed);
+    REQUIRE(n >= 10);
+    const double speed = (n * sty - st * sy) / (n * stt - st * st);
+    MESSAGE("bubble of " << n0 << " air particles, d_e " << de * 100 << " cm: rises at " << speed << " m/s over "
+                         << n << " steps; 0.711 sqrt(g d_e) x Collins " << wall << " = " << reference << " m/s");
+    // Measured 0.461 m/s (0.88 of the reference); what the figure depends on: docs/TWOPHASE.md.
+    CHECK(speed > 0.8 * reference);
+    CHECK(speed < 1.2 * reference);
 }
 
 TEST_CASE("weakly compressible solver, drag coupling: a ball of air at depth is stable and kept in the books") {

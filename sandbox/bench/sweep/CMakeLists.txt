@@ -18,6 +18,7 @@ add_library(mn_bench_sweep_core STATIC
   SoundSection.cpp
   StabilitySection.cpp
   SweepSection.cpp
+  RiseValidation.cpp
   ValidationSection.cpp
   VoiceValidation.cpp)
 target_include_directories(mn_bench_sweep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -17,7 +17,11 @@
 //              validation_order.csv (convergence order in the spacing),
 //              validation_anchor.csv (the reference library's dam break beside ours),
 //              validation_voices.csv (rendered bubble voices against Minnaert's
-//              frequency, Devin's damping and the glide model; VoiceValidation.cpp)
+//              frequency, Devin's damping and the glide model; VoiceValidation.cpp),
+//              validation_rise.csv, validation_rise_track.csv and
+//              validation_rise_order.csv (a resolved bubble's rise against the
+//              spherical-cap terminal speed, its own Pareto front and convergence
+//              order; RiseValidation.cpp)
 #include <functional>
 #include <string>
 #include <vector>
@@ -55,12 +59,15 @@ double mixerNsPerVoiceSample(const std::string& interpolation, int tableLength, 
 struct ValidationTables {
     CsvTable runs{{"x"}}, profile{{"x"}}, front{{"x"}}, reference{{"x"}}, order{{"x"}}, anchor{{"x"}};
     CsvTable voices{{"x"}};
+    CsvTable rise{{"x"}}, riseTrack{{"x"}}, riseOrder{{"x"}};
 };
-// Runs the cases --scenes names (hydrostatic, dambreak, anchor, voices; empty: all);
+// Runs the cases --scenes names (hydrostatic, dambreak, anchor, voices, rise; empty: all);
 // the tables of the cases not run stay empty.
 ValidationTables runValidation(const SweepOptions& options);
 // The voices case alone: one row per rendered voice (VoiceValidation.cpp).
 CsvTable runVoiceValidation(const SweepOptions& options);
+// The rise case alone: fills tables.rise, riseTrack and riseOrder (RiseValidation.cpp).
+void runRiseValidation(const SweepOptions& options, ValidationTables& tables);
 
 // Default settings marked on the charts.
 inline constexpr const char* kDefaultSolver = "dfsph";

@@ -6,6 +6,8 @@
 //   dambreak     dam_break_koshizuka_oka.json: surge front Z/a against
 //                T = t sqrt(2 g / a), against the experiments of Koshizuka & Oka
 //                (1996) and Martin & Moyce (1952)
+//   rise         rising_bubble.json: a resolved bubble's terminal speed against
+//                0.711 sqrt(g d_e) with Collins' wall factor (RiseValidation.cpp)
 //   anchor       scenes/dam_break_reference.json (the reference SPH library's own
 //                scene): cost and density error beside that library's figures
 #include <algorithm>
@@ -122,7 +124,7 @@ std::vector<CaseSpec> damBreakRuns(const SweepOptions& o) {
 bool wanted(const SweepOptions& o, const std::string& solver) {
     return o.solvers.empty() || std::find(o.solvers.begin(), o.solvers.end(), solver) != o.solvers.end();
 }
-// --scenes hydrostatic,dambreak,anchor,voices picks validation cases (empty: all).
+// --scenes hydrostatic,dambreak,anchor,voices,rise picks validation cases (empty: all).
 bool wantedCase(const SweepOptions& o, const char* name) {
     return o.scenes.empty() || std::find(o.scenes.begin(), o.scenes.end(), name) != o.scenes.end();
 }
@@ -269,6 +271,8 @@ ValidationTables runValidation(const SweepOptions& o) {
         say(o, "validation: bubble voices (Minnaert, Devin 1959, glide)");
         T.voices = runVoiceValidation(o);
     }
+
+    if (wantedCase(o, "rise")) runRiseValidation(o, T);  // RiseValidation.cpp: its own tables
 
     // Long table with the Pareto front per case and metric (signed bias: no front).
     std::map<std::pair<std::string, std::string>, std::vector<std::size_t>> groups;
