@@ -67,8 +67,9 @@ double containerLength(const CaseSpec& spec);
 // Liquid rest density of every case [kg/m^3].
 inline constexpr double kLiquidRestDensity = 998.2;
 inline constexpr double kAirRestDensity = 1.204;
-// The rest case's check: calm from kRestSettleTime on, over a run of kRestDuration [s].
-inline constexpr double kRestSettleTime = 0.5;
-inline constexpr double kRestDuration = 1.0;
+// The rest case's check: calm from kRestSettleTime on, over a run of kRestDuration [s]
+// (the trapped air has risen and left by about 0.5 s; the pool then has 0.3 s to calm).
+inline constexpr double kRestSettleTime = 0.8;
+inline constexpr double kRestDuration = 1.3;
 
 }  // namespace mn::bench

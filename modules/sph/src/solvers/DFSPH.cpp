@@ -255,6 +255,8 @@ private:
         // Chebyshev semi-iterative approach for accelerating projective and position-based
         // dynamics", eq. 12): update k applies w_k inc + (w_k - 1) prev, with w_1 = 1,
         // w_2 = 2 / (2 - rho^2), w_k+1 = 4 / (4 - rho^2 w_k); still projected (lambda >= 0).
+        // Liquid and wall rows only: extrapolated, the air rows (their inertia half a liquid
+        // particle's) let a resolved bubble lose a quarter of its air in the first 0.3 s.
         const float rho2 = config_.chebyshevRho * config_.chebyshevRho;
         const bool chebyshev = rho2 > 0.0f;
         if (chebyshev) {
@@ -323,7 +325,7 @@ private:
                                 res = full_[k] ? dt * rate : 0.0f;
                                 inc = full_[k] ? omega * res * invD_[k] * invDt2 : -lam[k];
                             }
-                            if (chebyshev) {
+                            if (chebyshev && P.phase[k] == kLiquid) {
                                 inc = w * inc + (w - 1.0f) * prev_[k];
                                 inc_[k] = prev_[k] = std::max(inc, -lam[k]);
                             } else {
