@@ -33,6 +33,8 @@ TEST_CASE("air config: absent means liquid only; defaults are air and water at 2
     CHECK(c.restDensity == doctest::Approx(1.204));
     CHECK(c.viscosity == doctest::Approx(1.81e-5));
     CHECK(c.surfaceTension == doctest::Approx(0.0728));
+    CHECK_FALSE(c.curvatureDivergence);
+    CHECK(c.wallColour == 0.0f);
     CHECK(c.coupling.model == CouplingModel::Projection);
     CHECK_FALSE(c.coupling.modelGiven);
     CHECK(c.coupling.addedMass == doctest::Approx(0.5));
@@ -105,4 +107,11 @@ TEST_CASE("air config: the coupling follows the solver, and a model the solver c
                          doctest::Contains("projection"), ConfigError);
     CHECK_THROWS_WITH_AS(configure(R"({"solver": {"method": "wcsph"}, "air": {"coupling": {"model": "projection"}}})"),
                          doctest::Contains("dfsph"), ConfigError);
+}
+
+TEST_CASE("air config: the surface tension's curvature and the walls' colour are checked") {
+    CHECK(read(R"({"air": {"curvature": "divergence", "wallColour": 0.5}})").curvatureDivergence);
+    CHECK(read(R"({"air": {"wallColour": 1}})").wallColour == 1.0f);
+    CHECK(message(R"({"air": {"curvature": "mean"}})").find("curvature") != std::string::npos);
+    CHECK(message(R"({"air": {"wallColour": 2}})").find("wallColour") != std::string::npos);
 }

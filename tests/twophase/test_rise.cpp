@@ -1,9 +1,9 @@
 // Air under water: a resolved bubble rises at the terminal speed of a spherical-cap bubble
 // (DFSPH, air in the projection); the weakly compressible solver's drag coupling lifts a
-// ball of air to the surface too; a bubble at rest is at a higher pressure than the liquid
-// around it (Laplace).
+// ball of air to the surface too; a bubble at rest holds Laplace's pressure jump.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -80,43 +80,62 @@ TEST_CASE("weakly compressible solver, drag coupling: a ball of air at depth is 
     CHECK(scene.handovers() == d.airHandedOver + d.entrainedSubgrid);
 }
 
-TEST_CASE("the pressure inside a resting bubble exceeds the liquid's around it") {
+TEST_CASE("a resting bubble holds a pressure jump within 20 % of Laplace's 2 sigma / R") {
+    // Zero gravity, a closed box full of liquid (no free surface: only the bubble's interface
+    // is loaded by surface tension), sigma = 5 N/m, a ball of air 4.7 spacings in radius; the
+    // divergence curvature and walls that read as liquid (docs/TWOPHASE.md).
+    // R from the air's volume; the jump between the DFSPH pressure of the air inside R - h
+    // and of the liquid in the shell R + h .. R + 2h, averaged over 0.2 .. 0.4 s.
     TbbJobSystem jobs(2);
     test::PoolOptions o;
-    o.gravity = "[0, 0, 0]";  // at rest: only surface tension loads the bubble
+    o.gravity = "[0, 0, 0]";
     o.spacing = 0.0075f;
     o.width = 0.15f;
     o.depth = 0.15f;
-    o.height = 0.2f;
-    o.air = R"({ "surfaceTension": 5.0,
+    o.height = 0.15f;
+    const double sigma = 5.0;
+    o.air = R"({ "surfaceTension": 5.0, "curvature": "divergence", "wallColour": 1,
                  "blocks": [ {"shape": "sphere", "center": [0, 0.075, 0], "radius": 0.035} ] })";
     test::TwoPhaseScene scene(test::poolJson(o), jobs);
-    REQUIRE(scene.diag().airCount >= 100);
+    const std::size_t n0 = scene.diag().airCount;
+    REQUIRE(n0 >= 400);
+    const float h = scene.sim->supportRadius();
     for (int f = 0; f < 6; ++f) scene.twoPhase->advance(jobs, 1.0 / 30);
-    double pa = 0, pl = 0;
-    int na = 0, nl = 0;
-    float R = 0;
-    for (int f = 0; f < 10; ++f) {
+    double jump = 0, R = 0, shape = 0, vmax = 0;
+    const int frames = 6;
+    for (int f = 0; f < frames; ++f) {
         scene.twoPhase->advance(jobs, 1.0 / 30);
-        const Vec3f c = scene.airCentroid();
-        R = scene.airRms() / std::sqrt(0.6f);  // radius of a uniform ball with this rms
+        REQUIRE(scene.diag().airCount == n0);  // nothing entrained, escaped or handed over
         const ParticleView P = scene.sim->view();
+        const Vec3f c = scene.airCentroid();
+        double V = 0;
+        for (std::size_t i = 0; i < P.count; ++i)
+            if (P.phase[i] == kAir) V += scene.twoPhase->columns().volume[i];
+        const double r = std::cbrt(3.0 * V / (4.0 * std::numbers::pi));
+        double pin = 0, pout = 0;
+        int nin = 0, nout = 0;
         for (std::size_t i = 0; i < P.count; ++i) {
-            const float d = length(P.position[i] - c);
-            if (P.phase[i] == kAir) {
-                pa += P.pressure[i];
-                ++na;
-            } else if (d > R + 0.5f * o.spacing && d < R + 2.5f * o.spacing) {
-                pl += P.pressure[i];
-                ++nl;
-            }
+            if (P.phase[i] == kLiquid) vmax = std::max(vmax, double(length(P.velocity[i])));
+            const double d = length(P.position[i] - c);
+            if (P.phase[i] == kAir && d < r - h) pin += P.pressure[i], ++nin;
+            if (P.phase[i] == kLiquid && d > r + h && d < r + 2 * h) pout += P.pressure[i], ++nout;
         }
+        REQUIRE(nin > 20);
+        REQUIRE(nout > 200);
+        jump += (pin / nin - pout / nout) / frames;
+        R += r / frames;
+        // A uniform ball's rms radius is sqrt(3/5) R: the air stays a ball of its volume.
+        shape = std::max(shape, std::abs(scene.airRms() / std::sqrt(0.6) / r - 1));
     }
-    REQUIRE(na > 0);
-    REQUIRE(nl > 0);
-    pa /= na;
-    pl /= nl;
-    MESSAGE("resting bubble: radius " << R << " m, air p " << pa << " Pa, liquid shell p " << pl
-                                      << " Pa, Laplace 2 sigma / R = " << 2.0 * 5.0 / R << " Pa");
-    CHECK(pa > pl);
+    const double laplace = 2 * sigma / R;
+    MESSAGE("resting bubble: R " << R << " m (from the air volume), jump " << jump << " Pa, 2 sigma / R = " << laplace
+                                 << " Pa (ratio " << jump / laplace << "); rms radius within " << 100 * shape
+                                 << " % of a ball's; liquid's largest speed " << vmax << " m/s");
+    CHECK(shape < 0.05);
+    // Parasitic currents: measured up to 0.19 m/s (the thesis's laplacian curvature: 0.76).
+    CHECK(vmax < 0.3);
+    // Measured 0.94 (divergence curvature, walls of colour 1). Not converged in the spacing:
+    // 1.29 at 3.5 spacings, 0.68 at 7 (docs/BENCHMARKS.md, "Surface tension").
+    CHECK(jump > 0.8 * laplace);
+    CHECK(jump < 1.2 * laplace);
 }

@@ -139,6 +139,7 @@ SceneConfig readSphConfig(ConfigReader& scene) {
     L.viscosity = float(liquid.number("viscosity", 1.0e-3, {.min = 0, .max = 1e4}));
     L.stiffness = float(liquid.number("stiffness", 0, {.min = 0, .max = 1e10}));
     const double xsph = liquid.number("xsph", 0.05, {.min = 0, .max = 1});
+    const double sigma = liquid.number("surfaceTension", 0, {.min = 0, .max = 100});
     liquid.finish();
     c.forces.push_back({"gravity", {}});
     ForceSpec visc{"viscosity", {}};
@@ -148,6 +149,14 @@ SceneConfig readSphConfig(ConfigReader& scene) {
         ForceSpec x{"xsph", {}};
         x.parameters.numbers["coefficient"] = xsph;
         c.forces.push_back(x);
+    }
+    if (sigma > 0) {  // the free surface's own tension, without air (SurfaceTension_Thesis.h)
+        ForceSpec st{"surfaceTension", {}};
+        st.parameters.numbers["surfaceTension"] = sigma;
+        st.parameters.numbers["withoutAir"] = 1;
+        st.parameters.numbers["curvature"] = 1;   // the divergence of the unit normal (CSF)
+        st.parameters.numbers["wallColour"] = 1;  // walls read as liquid
+        c.forces.push_back(st);
     }
     return c;
 }

@@ -57,6 +57,8 @@ AirConfig readAirConfig(ConfigReader& scene) {
     c.particleMass = float(air.number("particleMass", c.particleMass, {.min = 0, .max = 1e3}));
     c.surfaceTension = float(air.number("surfaceTension", c.surfaceTension, {.min = 0, .max = 100}));
     c.surfaceThreshold = float(air.number("surfaceThreshold", c.surfaceThreshold, {.min = 0, .max = 10}));
+    c.curvatureDivergence = air.choice("curvature", "laplacian", {"laplacian", "divergence"}) == "divergence";
+    c.wallColour = float(air.number("wallColour", c.wallColour, {.min = 0, .max = 1}));
     c.buoyancy = float(air.number("buoyancy", c.buoyancy, {.min = 0, .max = 100}));
     for (ConfigReader& b : air.objects("blocks")) c.blocks.push_back(readBlock(b));
 

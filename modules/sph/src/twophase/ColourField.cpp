@@ -26,7 +26,7 @@ ColourColumns registerColourColumns(Table& table) {
     return c;
 }
 
-void computeColourField(ForceContext& ctx, const ColourColumns& columns) {
+void computeColourField(ForceContext& ctx, const ColourColumns& columns, float wallColour) {
     MN_TRACE_ZONE(ctx.trace, "twophase.colourField");
     const ParticleView& p = ctx.particles;
     const Poly6 k(ctx.kernels.supportRadius);
@@ -41,6 +41,9 @@ void computeColourField(ForceContext& ctx, const ColourColumns& columns) {
     Vec3f* normal = columns.normal.data();
     float* laplacian = columns.laplacian.data();
     const NeighbourLists& nb = ctx.neighbours;
+    const NeighbourLists& bnb = ctx.boundaryNeighbours;
+    const BoundaryParticles& B = ctx.container.boundary();
+    const float wallPerV0 = wallColour / v0;  // a_w V_b / V0 per sample
     const float colourOf[kPhaseCount] = {ctx.phases[kLiquid].colour, ctx.phases[kAir].colour};
     ctx.jobs.parallelFor("twophase.colourField", p.count, 256, [&](IndexRange r, unsigned) {
         for (std::size_t i = r.begin; i < r.end; ++i) {
@@ -58,6 +61,15 @@ void computeColourField(ForceContext& ctx, const ColourColumns& columns) {
                 n += rij * (aj * k.gradFactor(r2));
                 lap += aj * k.laplacian(r2);
             }
+            if (wallColour != 0.0f)
+                for (std::uint32_t b : bnb.of(i)) {
+                    const Vec3f rib = xi - B.position[b];
+                    const float r2 = lengthSquared(rib);
+                    const float ab = wallPerV0 * B.volume[b];
+                    c += ab * k.W(r2);
+                    n += rib * (ab * k.gradFactor(r2));
+                    lap += ab * k.laplacian(r2);
+                }
             colour[i] = c * scale;
             normal[i] = n * scale;
             laplacian[i] = lap * scale;

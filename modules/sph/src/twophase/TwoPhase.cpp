@@ -20,6 +20,11 @@ void configurePhases(AirConfig& air, SceneConfig& sph) {
     if (air.enabled && !dfsph && air.coupling.model == CouplingModel::Projection)
         throw ConfigError("air.coupling.model \"projection\" needs solver.method \"dfsph\" (the air moves in its "
                           "projection); \"wcsph\" and \"tait\" take \"drag\" or \"thesis\" (docs/TWOPHASE.md)");
+    if (air.enabled)
+        for (const ForceSpec& f : sph.forces)
+            if (f.method == "surfaceTension")
+                throw ConfigError("liquid.surfaceTension is the tension of a scene without air; with an \"air\" "
+                                  "section set air.surfaceTension (docs/TWOPHASE.md)");
     PhaseParams& a = sph.phases[kAir];
     a.restDensity = air.restDensity;
     a.viscosity = air.viscosity;
@@ -70,7 +75,10 @@ void TwoPhase::initialize(JobSystem& jobs) {
     diag_.airSeeded = lifecycle_.seed(jobs, sim_, cols_);
     // Forces after the scene's own (gravity, viscosity): colour field + 3.18, 3.21,
     // and (drag, thesis) the record of the step's start state for the coupling.
-    sim_.addForce(std::make_unique<SurfaceTension_Thesis>(config_.surfaceTension, config_.surfaceThreshold));
+    sim_.addForce(std::make_unique<SurfaceTension_Thesis>(config_.surfaceTension, config_.surfaceThreshold,
+                                                         config_.wallColour,
+                                                         config_.curvatureDivergence ? Curvature::Divergence
+                                                                                     : Curvature::Laplacian));
     if (config_.buoyancy > 0) sim_.addForce(std::make_unique<Buoyancy_Thesis>(config_.buoyancy));
     if (!projection) sim_.addForce(std::make_unique<AirStepStart>(config_));
     updateCounts();

@@ -11,6 +11,8 @@
 //     "particleMass": 0,           // [kg]; 0 = restDensity * spacing^3
 //     "surfaceTension": 0.0728,    // sigma of 3.18 [N/m] (water-air)
 //     "surfaceThreshold": 0.1,     // |n| h below which 3.18 is not applied (noise)
+//     "curvature": "laplacian",    // or "divergence" (CSF): SurfaceTension_Thesis.h
+//     "wallColour": 0,             // the walls' colour a_w: contact angle cos = 2 a_w - 1 (ColourField.h)
 //     "buoyancy": 0.0,             // b of 3.21 (extra buoyancy on top of the pressure term)
 //     "blocks": [ {"shape": "box", "min": [..], "max": [..]}, {"shape": "sphere", "center": [..], "radius": r},
 //                 {"shape": "cylinder", "center": [..] (base), "radius": r, "height": H} ],
@@ -101,6 +103,8 @@ struct AirConfig {
     float particleMass = 0.0f;        // 0 = restDensity * spacing^3
     float surfaceTension = 0.0728f;   // water-air [N/m] (thesis table 5.2)
     float surfaceThreshold = 0.1f;    // |grad c| h below this: no surface force
+    bool curvatureDivergence = false; // "curvature": "laplacian" (thesis 3.17) or "divergence" (CSF)
+    float wallColour = 0.0f;          // colour of the walls in the colour field (ColourField.h): 0 as air
     float buoyancy = 0.0f;            // b (3.21)
     std::vector<AirBlock> blocks;
     EntrainmentConfig entrainment{};

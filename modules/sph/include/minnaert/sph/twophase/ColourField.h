@@ -8,6 +8,15 @@
 //   n_i      = grad c_i = sum_j a_j V_j grad W      (3.16)
 //   lap c_i  = sum_j a_j V_j lap W                  (used by 3.17, 3.18)
 //
+// The container's boundary samples b (volume V_b) are in the sums with the wall's colour
+// a_w (`air.wallColour`): with 1 the wall reads as liquid, so the liquid along a wall sees
+// no interface there; with 0 (the default, the thesis's field) it reads as air, and the
+// tension of an interface that is not there pulls the liquid off the walls and out of the
+// corners (with a strong tension the voids it leaves become air). A colour-gradient tension between colours a and b scales with
+// |a - b|, so Young's relation suggests the contact angle cos(theta) = (sigma_aw -
+// sigma_lw) / sigma = 2 a_w - 1 (1: a wetted wall, 1/2: 90 degrees, 0: a non-wetting one);
+// an estimate from the model's construction, not a measured angle.
+//
 // with the poly6 kernel and its derivatives (Mueller et al. 2003, eqs. 20-22),
 // the self term included, and V_j = m_j / rho0_j the rest volume (the step's
 // density would add the weakly compressible noise to the interface normal).
@@ -68,6 +77,7 @@ ColourColumns registerColourColumns(Table& table);
 
 // Computes c, grad c and lap c for every particle of ctx (a parallel pass over
 // the fluid neighbour lists; results independent of the thread count).
-void computeColourField(ForceContext& ctx, const ColourColumns& columns);
+// wallColour: a_w of the boundary samples (above).
+void computeColourField(ForceContext& ctx, const ColourColumns& columns, float wallColour);
 
 }  // namespace mn::sph::twophase
