@@ -18,6 +18,10 @@ PNG charts (and SVG with --svg) into CHART_DIR:
                      cost, the tank's pressure against rho g d, the dam break's
                      surge front against the experiments, its error against cost,
                      and the reference library's dam break beside ours (anchor)
+  validation_capillary  surface tension: a resting bubble's pressure jump against
+                     2 sigma / R, an oscillating drop's period and decay against Rayleigh
+                     and Lamb, each against spacing and cost (validation_laplace.csv,
+                     validation_drop.csv, validation_drop_series.csv)
   validation_voices  rendered bubble voices measured from their WAV against Minnaert's
                      frequency, Devin's damping and the glide model, and the error
                      against the mixer's cost per voice (validation_voices.csv)
@@ -391,6 +395,116 @@ def chart_validation(runs, profile, front, reference, order, anchor, out_dir):
     save(fig, out_dir, "validation")
 
 
+def chart_capillary(runs, laplace, drop, series, order, out_dir):
+    """Surface tension against Laplace and Rayleigh (validation_laplace.csv, validation_drop*.csv)."""
+    fig, axes = plt.subplots(2, 3, figsize=(12, 7))
+    markers = {"0.5": "v", "1": "o", "2": "^"}
+    runs = runs or []
+    orders = {(o["case"], o["metric"], o["solver"], o["dt_factor"]): num(o["order"]) for o in (order or [])}
+
+    def cost_of(case, metric, r):
+        for v in runs:
+            if v["case"] == case and v["metric"] == metric and v["solver"] == r["solver"] and \
+                    v["spacing"] == r["spacing"] and v["dt_factor"] == r["dt_factor"]:
+                return num(v["cost_2t"]), num(v["error"]), v.get("is_default") == "1"
+        return float("nan"), float("nan"), False
+
+    def against_cost(ax, case, metric, rows):
+        pts = []
+        for r in rows:
+            c, e, default = cost_of(case, metric, r)
+            if not (finite(c) and finite(e) and e > 0):
+                continue
+            pts.append((c, e))
+            ax.scatter(c, e, s=30, color=SOLVER_COLOURS.get(r["solver"], "grey"), marker=markers.get(r["dt_factor"], "s"))
+            ax.annotate(f"R/s {fmt(r['radius_spacings'], 2)}", (c, e), fontsize=6, xytext=(3, 3),
+                        textcoords="offset points")
+            if default:
+                ax.scatter(c, e, s=90, facecolors="none", edgecolors="black", linewidths=1.1)
+        f = pareto(pts)
+        if f:
+            ax.plot([pts[i][0] for i in f], [pts[i][1] for i in f], "k--", lw=1)
+        ax.set_xscale("log"), ax.set_yscale("log")
+        ax.set_xlabel("cost [wall s per simulated s, 2 threads]")
+        ax.grid(True, which="both", alpha=0.25)
+
+    def ratio_vs_resolution(ax, rows, key, label, colour, q=None):
+        sel = sorted((num(r["radius_spacings"]), num(r[key])) for r in rows
+                     if r["dt_factor"] == "1" and finite(num(r[key])))
+        if sel:
+            ax.plot([p[0] for p in sel], [p[1] for p in sel], "o-", color=colour, ms=4,
+                    label=label + (f" (error order {q:.2f})" if q is not None and finite(q) else ""))
+        for r in rows:
+            if r["dt_factor"] != "1" and finite(num(r[key])):
+                ax.scatter(num(r["radius_spacings"]), num(r[key]), color=colour, marker=markers.get(r["dt_factor"], "s"))
+
+    # (a) Laplace: jump / (2 sigma / R) against R / spacing
+    ax = axes[0, 0]
+    laplace = laplace or []
+    ratio_vs_resolution(ax, laplace, "ratio", "dfsph, factor 1", SOLVER_COLOURS["dfsph"],
+                        orders.get(("laplace", "jump_error", "dfsph", "1")))
+    ax.axhline(1, color="black", lw=1, ls="--", label="2 sigma / R (Laplace)")
+    ax.axhspan(0.8, 1.2, color="grey", alpha=0.15, label="+-20 %")
+    ax.set_xlabel("bubble radius R / spacing"), ax.set_ylabel("jump / (2 sigma / R)")
+    ax.set_title("resting bubble: pressure jump")
+    ax.legend(fontsize=7)
+    ax.grid(True, alpha=0.25)
+    # (b) Laplace: error against cost
+    ax = axes[0, 1]
+    against_cost(ax, "laplace", "jump_error", laplace)
+    ax.set_ylabel("|jump / (2 sigma / R) - 1|")
+    ax.set_title("resting bubble: error against cost")
+    # (c) drop: elongation against time, with Rayleigh's period and Lamb's decay
+    ax = axes[0, 2]
+    drop = drop or []
+    default = [r for r in drop if r["dt_factor"] == "1"]
+    shown = sorted(default, key=lambda r: num(r["radius_spacings"]))
+    for k, r in enumerate(shown):
+        pts = [(num(x["t"]), num(x["elongation"])) for x in (series or [])
+               if (x["solver"], x["spacing"], x["dt_factor"]) == (r["solver"], r["spacing"], r["dt_factor"])]
+        shade = 0.35 + 0.65 * k / max(1, len(shown) - 1)
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], color=SOLVER_COLOURS.get(r["solver"], "grey"), alpha=shade,
+                lw=0.8, label=f"{r['solver']} R/s {fmt(r['radius_spacings'], 2)}")
+    if shown:
+        r = shown[-1]
+        w, g, a = 2 * math.pi / num(r["period_rayleigh"]), num(r["decay_lamb"]), num(r["amplitude"])
+        tmax = max(num(x["t"]) for x in series) if series else 1
+        ts = [tmax * i / 400 for i in range(401)]
+        ax.plot(ts, [a * math.exp(-g * t) * math.sin(w * t) for t in ts], "k--", lw=1,
+                label="Rayleigh period, Lamb decay")
+    ax.set_xlabel("t [s]"), ax.set_ylabel("elongation (I_yy - (I_xx + I_zz)/2) / tr I")
+    ax.set_title("oscillating drop (l = 2)")
+    ax.legend(fontsize=6)
+    ax.grid(True, alpha=0.25)
+    # (d) drop: period and decay against Rayleigh and Lamb
+    ax = axes[1, 0]
+    ratio_vs_resolution(ax, drop, "period_ratio", "period / Rayleigh's", "#d62728",
+                        orders.get(("drop", "period_error", "dfsph", "1")))
+    ratio_vs_resolution(ax, drop, "decay_ratio", "decay rate / Lamb's", "#9467bd",
+                        orders.get(("drop", "decay_error", "dfsph", "1")))
+    ax.axhline(1, color="black", lw=1, ls="--")
+    ax.set_xlabel("drop radius R / spacing"), ax.set_ylabel("ratio to the reference")
+    ax.set_title("oscillating drop: period and decay")
+    ax.legend(fontsize=7)
+    ax.grid(True, alpha=0.25)
+    # (e), (f) drop: errors against cost
+    ax = axes[1, 1]
+    against_cost(ax, "drop", "period_error", drop)
+    ax.set_ylabel("|T / T_Rayleigh - 1|")
+    ax.set_title("oscillating drop: period error against cost")
+    ax = axes[1, 2]
+    against_cost(ax, "drop", "decay_error", drop)
+    ax.set_ylabel("|gamma / gamma_Lamb - 1|")
+    ax.set_title("oscillating drop: decay error against cost")
+    handles = [plt.Line2D([], [], marker=m, ls="", color="grey", label=f"dt factor {f}") for f, m in markers.items()]
+    handles += [plt.Line2D([], [], marker="o", ls="", mfc="none", mec="black", label="default (dfsph, factor 1)"),
+                plt.Line2D([], [], ls="--", color="black", label="Pareto front")]
+    fig.legend(handles=handles, loc="lower center", ncol=len(handles), frameon=False)
+    fig.suptitle("Surface tension against Laplace (resting bubble) and Rayleigh / Lamb (oscillating drop)")
+    fig.tight_layout(rect=(0, 0.04, 1, 0.97))
+    save(fig, out_dir, "validation_capillary")
+
+
 INTERP_MARKERS = {"none": "s", "linear": "o", "cubic": "D"}
 
 
@@ -594,6 +708,39 @@ def page_tables(d):
             [base(k, m) + [fmt(m.get(x, {}).get("error")) for x in
                            ("front_rms_vs_ko", "front_outside_scatter", "front_bias_vs_ko", "density_error")]
              + tail(m) for k, m in b.items()])
+    if d.get("validation_laplace"):
+        def cost_row(case, metric, r):
+            for v in d.get("validation") or []:
+                if v["case"] == case and v["metric"] == metric and v["solver"] == r["solver"] and \
+                        v["spacing"] == r["spacing"] and v["dt_factor"] == r["dt_factor"]:
+                    return v
+            return {}
+
+        rows = []
+        for r in d["validation_laplace"]:
+            v = cost_row("laplace", "jump_error", r)
+            rows.append([r["solver"], fmt(r["spacing"]), fmt(r["dt_factor"]), fmt(r["particles"], 6),
+                         fmt(r["radius_spacings"], 2), fmt(r["jump"]), fmt(r["laplace"]), fmt(r["ratio"]),
+                         fmt(v.get("error", "nan")), f"{100 * num(r['shape']):.2g} %", fmt(r["max_liquid_speed"], 2),
+                         fmt(v.get("cost_2t", "nan")), r["verdict"], "**default**" if v.get("is_default") == "1" else ""])
+        t["validation_laplace"] = table(
+            ["solver", "spacing [m]", "dt factor", "particles", "R / spacing", "jump [Pa]", "2 sigma / R [Pa]",
+             "ratio", "error", "rms radius off a ball's", "liquid's top speed [m/s]", "cost 2 thr", "verdict", ""], rows)
+    if d.get("validation_drop"):
+        rows = []
+        for r in d["validation_drop"]:
+            v = cost_row("drop", "period_error", r) if d.get("validation_laplace") else {}
+            if not v:
+                v = next((x for x in d.get("validation") or [] if x["case"] == "drop" and
+                          x["metric"] == "period_error" and x["solver"] == r["solver"] and
+                          x["spacing"] == r["spacing"] and x["dt_factor"] == r["dt_factor"]), {})
+            rows.append([r["solver"], fmt(r["spacing"]), fmt(r["dt_factor"]), fmt(r["particles"], 6),
+                         fmt(r["radius_spacings"], 2), fmt(r["period"]), fmt(r["period_rayleigh"]),
+                         fmt(r["period_ratio"]), fmt(r["decay"]), fmt(r["decay_lamb"]), fmt(r["decay_ratio"]),
+                         fmt(v.get("cost_2t", "nan")), r["verdict"], "**default**" if v.get("is_default") == "1" else ""])
+        t["validation_drop"] = table(
+            ["solver", "spacing [m]", "dt factor", "particles", "R / spacing", "period [s]", "Rayleigh [s]",
+             "ratio", "decay [1/s]", "Lamb [1/s]", "ratio", "cost 2 thr", "verdict", ""], rows)
     if d.get("validation_order"):
         t["validation_order"] = table(["case", "metric", "solver", "dt factor", "order", "points", "spacings [m]"],
                                       [[r["case"], r["metric"].replace("_", " "), r["solver"], fmt(r["dt_factor"]),
@@ -671,7 +818,8 @@ def main():
     WRITE_SVG = args.svg
     names = ["machine", "sweep", "sweep_runs", "stability", "scaling", "sound_oscillator", "sound_radius", "knobs",
              "validation", "validation_profile", "validation_front", "validation_reference", "validation_order",
-             "validation_anchor", "validation_voices", "machine_voices"]
+             "validation_anchor", "validation_voices", "machine_voices", "validation_laplace", "validation_drop",
+             "validation_drop_series"]
     d = {n: read(os.path.join(args.csv_dir, n + ".csv")) for n in names}
     if not any(d.values()):
         print(f"make_charts: no bench_sweep CSV in {args.csv_dir}", file=sys.stderr)
@@ -691,6 +839,9 @@ def main():
                          d["validation_order"], d["validation_anchor"], args.chart_dir)
     if d["validation_voices"]:
         chart_voices(d["validation_voices"], args.chart_dir)
+    if d["validation_laplace"] or d["validation_drop"]:
+        chart_capillary(d["validation"], d["validation_laplace"], d["validation_drop"], d["validation_drop_series"],
+                        d["validation_order"], args.chart_dir)
     if args.page:
         update_page(args.page, page_tables(d))
     return 0

@@ -11,9 +11,11 @@
 #include <stdexcept>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 #include "CaseRunner.h"
 #include "Csv.h"
+#include "OscillationFit.h"
 #include "Sections.h"
 #include "VoiceFit.h"
 
@@ -99,6 +101,67 @@ TEST_CASE("validation: the dam break's surge front against Koshizuka & Oka's exp
     const CsvData f = parseCsv(quickTables().front.toString());
     REQUIRE(!f.rows.empty());
     CHECK(std::abs(std::stod(f.rows[0][5]) - 1.0) < 1e-9);
+}
+
+TEST_CASE("validation: a resting bubble's pressure jump is Laplace's 2 sigma / R within 25 % at 3.5 spacings") {
+    const Runs r = quickRuns();
+    // 3,375 particles, R = 3.5 spacings, 0.15-0.3 s: measured 1.17 of 2 sigma / R (0.94 at 4.7
+    // spacings in test_twophase; 0.68 at 7: not converged, docs/BENCHMARKS.md).
+    const double e = r.error("laplace", "jump_error", "dfsph", 0.01, 1);
+    INFO("jump error at s = 10 mm: " << e);
+    REQUIRE(std::isfinite(e));
+    CHECK(e < 0.25);
+    const Runs t{parseCsv(quickTables().laplace.toString())};
+    REQUIRE(t.data.rows.size() == 1);
+    const auto& row = t.data.rows[0];
+    // The air stays a ball of its own volume (R from the air's volume: 3.5 cm).
+    CHECK(std::abs(std::stod(row[t.col("radius")]) - 0.035) < 0.002);
+    CHECK(std::stod(row[t.col("shape")]) < 0.05);
+    CHECK(std::stod(row[t.col("samples")]) >= 10);
+}
+
+TEST_CASE("validation: the oscillating drop starts in its l = 2 mode and its fit is written") {
+    // Only the set-up is asserted: the drop's period against Rayleigh's is printed, not
+    // bounded. Over the first 1.3 periods it has read within 1 % at 6 spacings, but the mode
+    // does not stay clean (its amplitude grows, its period wanders by resolution and step:
+    // docs/BENCHMARKS.md), so a bound would hold by chance.
+    const Runs r = quickRuns();
+    const double s = 0.05 / 6;
+    const double p = r.error("drop", "period_error", "dfsph", s, 1);
+    MESSAGE("oscillating drop, 6 spacings in R: period error " << p << ", decay error "
+                                                              << r.error("drop", "decay_error", "dfsph", s, 1));
+    const Runs t{parseCsv(quickTables().drop.toString())};
+    REQUIRE(t.data.rows.size() == 1);
+    CHECK(t.data.rows[0][t.col("verdict")] == "stable");
+    // The potential flow v = A (-x, 2y, -z) with A = omega_Rayleigh / 20 stretches a uniform
+    // ball at de/dt = 2 A at t = 0 (e = (I_yy - (I_xx + I_zz) / 2) / tr I).
+    const Runs e{parseCsv(quickTables().dropSeries.toString())};
+    REQUIRE(e.data.rows.size() >= 80);
+    const double t1 = std::stod(e.data.rows[1][e.col("t")]), e1 = std::stod(e.data.rows[1][e.col("elongation")]);
+    const double R = std::stod(t.data.rows[0][t.col("radius")]);
+    const double A = 0.05 * std::sqrt(8 * 5.0 / (998.2 * R * R * R));
+    INFO("first sample t " << t1 << " s, elongation " << e1 << ", 2 A t = " << 2 * A * t1);
+    CHECK(std::abs(e.data.rows[0].size() ? std::stod(e.data.rows[0][e.col("elongation")]) : 1.0) < 1e-3);
+    CHECK(e1 / (2 * A * t1) > 0.8);
+    CHECK(e1 / (2 * A * t1) < 1.1);
+}
+
+TEST_CASE("validation: the damped-oscillation fit recovers a known signal") {
+    // y = 0.01 + 0.15 exp(-1.3 t) cos(17.9 t + 0.4) over 1.3 periods, with +-0.003 of
+    // deterministic ripple: omega within 0.5 %, gamma within 0.1 1/s.
+    std::vector<double> t, y;
+    for (int k = 0; k < 90; ++k) {
+        const double tk = k / 200.0;
+        t.push_back(tk);
+        y.push_back(0.01 + 0.15 * std::exp(-1.3 * tk) * std::cos(17.9 * tk + 0.4) + 0.003 * std::sin(300.0 * tk));
+    }
+    const OscillationFit f = fitDampedOscillation(t, y, 15.0, 20.0);
+    INFO("omega " << f.omega << ", gamma " << f.gamma << ", amplitude " << f.amplitude);
+    CHECK(std::abs(f.omega / 17.9 - 1) < 0.005);
+    CHECK(std::abs(f.gamma - 1.3) < 0.1);
+    CHECK(std::abs(f.amplitude - 0.15) < 0.005);
+    CHECK_THROWS_AS(fitDampedOscillation({0, 1}, {0, 1}, 1, 1), std::invalid_argument);
+    CHECK_THROWS_AS(fitDampedOscillation(t, y, 0, 1), std::invalid_argument);
 }
 
 TEST_CASE("validation: the voice measurement recovers a known damped, gliding tone from 16-bit samples") {
@@ -196,12 +259,17 @@ TEST_CASE("validation: the chart script draws the validation chart and fills the
     t.reference.write((dir / "validation_reference.csv").string());
     t.order.write((dir / "validation_order.csv").string());
     t.voices.write((dir / "validation_voices.csv").string());
+    t.laplace.write((dir / "validation_laplace.csv").string());
+    t.drop.write((dir / "validation_drop.csv").string());
+    t.dropSeries.write((dir / "validation_drop_series.csv").string());
     {
         std::ofstream page(dir / "page.md");
         page << "<!-- BEGIN validation_hydrostatic -->\n<!-- END validation_hydrostatic -->\n"
                 "<!-- BEGIN validation_dambreak -->\n<!-- END validation_dambreak -->\n"
                 "<!-- BEGIN validation_voices -->\n<!-- END validation_voices -->\n"
-                "<!-- BEGIN validation_voices_cost -->\n<!-- END validation_voices_cost -->\n";
+                "<!-- BEGIN validation_voices_cost -->\n<!-- END validation_voices_cost -->\n"
+                "<!-- BEGIN validation_laplace -->\n<!-- END validation_laplace -->\n"
+                "<!-- BEGIN validation_drop -->\n<!-- END validation_drop -->\n";
     }
     const std::string cmd = py + " " + std::string(MN_SOURCE_DIR) + "/docs/charts/make_charts.py " + dir.string() + " " +
                             (dir / "charts").string() + " --page " + (dir / "page.md").string() + " > " +
@@ -213,6 +281,9 @@ TEST_CASE("validation: the chart script draws the validation chart and fills the
     const fs::path voices = dir / "charts" / "validation_voices.png";
     REQUIRE(fs::exists(voices));
     CHECK(fs::file_size(voices) > 1000);
+    const fs::path capillary = dir / "charts" / "validation_capillary.png";
+    REQUIRE(fs::exists(capillary));
+    CHECK(fs::file_size(capillary) > 1000);
     std::ifstream f(dir / "page.md");
     const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
     CHECK(text.find("| dfsph | 0.0146 | 1 | 1000 |") != std::string::npos);
@@ -220,5 +291,8 @@ TEST_CASE("validation: the chart script draws the validation chart and fills the
     // The voices' blocks: a row per default-oscillator voice, one per oscillator setting.
     CHECK(text.find("| devin | 0.1 | 1 |") != std::string::npos);
     CHECK(text.find("| none | 16 |") != std::string::npos);
+    // The surface-tension blocks: the quick runs' rows (dfsph, default factor).
+    CHECK(text.find("| dfsph | 0.01 | 1 | 3375 | 3.5 |") != std::string::npos);
+    CHECK(text.find("| dfsph | 0.00833 | 1 | 912 | 6 |") != std::string::npos);
     fs::remove_all(dir);
 }

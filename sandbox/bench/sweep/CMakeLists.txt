@@ -11,7 +11,9 @@ target_link_libraries(mn_bench_stability PRIVATE minnaert::flags)
 add_library(mn_bench_sweep_core STATIC
   CaseRunner.cpp
   Csv.cpp
+  DropValidation.cpp
   KnobSection.cpp
+  LaplaceValidation.cpp
   Pareto.cpp
   ScalingSection.cpp
   Scenes.cpp

@@ -130,7 +130,7 @@ bool isNonFiniteMessage(const std::string& m) {
 
 }  // namespace
 
-CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep) {
+CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep, const StartHook& onStart) {
     CaseResult R;
     R.spec = spec;
     const nlohmann::json scene = sceneJson(spec);
@@ -192,6 +192,7 @@ CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep) {
     const bool hydrostatic = spec.scene == "tank" || spec.hydrostatic;
     try {
         twoPhase.initialize(*jobs);
+        if (onStart) onStart(sim);
         R.energyStart = kineticEnergy(sim) + potentialEnergy(sim);
         const Clock::time_point wall0 = Clock::now();
         double t = 0;

@@ -57,6 +57,10 @@ struct CaseResult {
 // e.g. a dam break's front against time); outside the timed region.
 using StepObserver = std::function<void(const sph::Simulation&)>;
 
-CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep = {});
+// Called once after initialisation, before the first step (a case's initial state, e.g. an
+// oscillating drop's velocity field); outside the timed region.
+using StartHook = std::function<void(sph::Simulation&)>;
+
+CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep = {}, const StartHook& onStart = {});
 
 }  // namespace mn::bench

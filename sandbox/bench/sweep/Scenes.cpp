@@ -45,14 +45,25 @@ Geometry fileGeometry(const json& scene, const std::string& path) {
     Geometry g{c["size"][0].get<double>(), c["size"][1].get<double>(), c["size"][2].get<double>(),
                INFINITY, -INFINITY, -INFINITY, INFINITY, -INFINITY};
     for (const json& b : scene.value("fluid", json::array())) {
-        if (b.value("shape", std::string("box")) != "box") continue;
+        const std::string shape = b.value("shape", std::string("box"));
+        if (shape == "sphere" && b.contains("center") && b.contains("radius")) {  // its bounding box
+            const double r = b["radius"].get<double>();
+            g.bx0 = std::min(g.bx0, b["center"][0].get<double>() - r);
+            g.bx1 = std::max(g.bx1, b["center"][0].get<double>() + r);
+            g.by1 = std::max(g.by1, b["center"][1].get<double>() + r);
+            g.bz0 = std::min(g.bz0, b["center"][2].get<double>() - r);
+            g.bz1 = std::max(g.bz1, b["center"][2].get<double>() + r);
+            continue;
+        }
+        if (shape != "box") continue;
         g.bx0 = std::min(g.bx0, b["min"][0].get<double>());
         g.bx1 = std::max(g.bx1, b["max"][0].get<double>());
         g.by1 = std::max(g.by1, b["max"][1].get<double>());
         g.bz0 = std::min(g.bz0, b["min"][2].get<double>());
         g.bz1 = std::max(g.bz1, b["max"][2].get<double>());
     }
-    if (!(g.bx1 > g.bx0)) throw std::runtime_error("bench_sweep: scene file '" + path + "' has no box fluid block");
+    if (!(g.bx1 > g.bx0))
+        throw std::runtime_error("bench_sweep: scene file '" + path + "' has no box or sphere fluid block");
     return g;
 }
 

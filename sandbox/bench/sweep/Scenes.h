@@ -15,7 +15,7 @@
 // A case may instead name a scene file (CaseSpec::sceneFile, the validation cases
 // of scenes/validation/): the file is read as it stands, with its spacing and
 // solver method replaced by the spec's; its energy budget, liquid height and
-// length come from its container and box fluid blocks.
+// length come from its container and the bounding box of its box and sphere fluid blocks.
 // SI units. The time-step factor multiplies the step the adaptive controller
 // chooses (CaseRunner): 1 is the modules' default.
 #include <string>

@@ -17,7 +17,10 @@
 //              validation_order.csv (convergence order in the spacing),
 //              validation_anchor.csv (the reference library's dam break beside ours),
 //              validation_voices.csv (rendered bubble voices against Minnaert's
-//              frequency, Devin's damping and the glide model; VoiceValidation.cpp)
+//              frequency, Devin's damping and the glide model; VoiceValidation.cpp),
+//              validation_laplace.csv (a resting bubble's pressure jump per run),
+//              validation_drop.csv and validation_drop_series.csv (an oscillating
+//              drop's fit per run and its elongation against time)
 #include <functional>
 #include <string>
 #include <vector>
@@ -55,8 +58,9 @@ double mixerNsPerVoiceSample(const std::string& interpolation, int tableLength, 
 struct ValidationTables {
     CsvTable runs{{"x"}}, profile{{"x"}}, front{{"x"}}, reference{{"x"}}, order{{"x"}}, anchor{{"x"}};
     CsvTable voices{{"x"}};
+    CsvTable laplace{{"x"}}, drop{{"x"}}, dropSeries{{"x"}};
 };
-// Runs the cases --scenes names (hydrostatic, dambreak, anchor, voices; empty: all);
+// Runs the cases --scenes names (hydrostatic, dambreak, laplace, drop, anchor, voices; empty: all);
 // the tables of the cases not run stay empty.
 ValidationTables runValidation(const SweepOptions& options);
 // The voices case alone: one row per rendered voice (VoiceValidation.cpp).

@@ -6,6 +6,10 @@
 //   dambreak     dam_break_koshizuka_oka.json: surge front Z/a against
 //                T = t sqrt(2 g / a), against the experiments of Koshizuka & Oka
 //                (1996) and Martin & Moyce (1952)
+//   laplace      resting_bubble.json: a resting bubble's pressure jump against 2 sigma / R
+//                (LaplaceValidation.cpp)
+//   drop         oscillating_drop.json: an l = 2 drop's period against Rayleigh's, its
+//                decay against Lamb's (DropValidation.cpp)
 //   anchor       scenes/dam_break_reference.json (the reference SPH library's own
 //                scene): cost and density error beside that library's figures
 #include <algorithm>
@@ -16,6 +20,7 @@
 #include "CaseRunner.h"
 #include "Pareto.h"
 #include "Sections.h"
+#include "ValidationCases.h"
 #include "minnaert/sph/Simulation.h"
 
 namespace mn::bench {
@@ -122,7 +127,7 @@ std::vector<CaseSpec> damBreakRuns(const SweepOptions& o) {
 bool wanted(const SweepOptions& o, const std::string& solver) {
     return o.solvers.empty() || std::find(o.solvers.begin(), o.solvers.end(), solver) != o.solvers.end();
 }
-// --scenes hydrostatic,dambreak,anchor,voices picks validation cases (empty: all).
+// --scenes hydrostatic,dambreak,laplace,drop,anchor,voices picks validation cases (empty: all).
 bool wantedCase(const SweepOptions& o, const char* name) {
     return o.scenes.empty() || std::find(o.scenes.begin(), o.scenes.end(), name) != o.scenes.end();
 }
@@ -141,11 +146,7 @@ std::string describe(const CaseResult& r) {
     return buf;
 }
 
-struct Metric {
-    std::string caseName, metric, reference;
-    CaseResult run;
-    double error;
-};
+using Metric = ValidationMetric;
 
 // Least-squares slope of log(error) against log(spacing): the convergence order.
 double order(const std::vector<std::pair<double, double>>& se) {
@@ -171,6 +172,9 @@ ValidationTables runValidation(const SweepOptions& o) {
     T.reference = CsvTable({"series", "T", "Z", "source"});
     T.order = CsvTable({"case", "metric", "solver", "dt_factor", "order", "points", "spacing_min", "spacing_max"});
     T.anchor = CsvTable({"code", "case", "particles", "cost_2t", "avg_density_error", "source"});
+    T.laplace = laplaceTable();
+    T.drop = dropTable();
+    T.dropSeries = dropSeriesTable();
     if (wantedCase(o, "dambreak"))
         for (const Series& s : frontExperiments())
             for (const auto& [t, z] : s.points) T.reference.addRow({std::string(s.name), t, z, std::string(s.source)});
@@ -243,6 +247,15 @@ ValidationTables runValidation(const SweepOptions& o) {
                 T.front.addRow({spec.solver, spec.spacing, spec.dtFactor, double(r.particles), t, z});
                 next = t + 0.05;
             }
+    }
+
+    if (wantedCase(o, "laplace")) {
+        say(o, "validation: resting bubble (Laplace)");
+        runLaplaceValidation(o, metrics, T.laplace);
+    }
+    if (wantedCase(o, "drop")) {
+        say(o, "validation: oscillating drop (Rayleigh, Lamb)");
+        runDropValidation(o, metrics, T.drop, T.dropSeries);
     }
 
     // The reference library's own scene at its particle count, 1 simulated second.

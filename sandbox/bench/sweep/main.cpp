@@ -6,6 +6,7 @@
 // and DIR/validation*.csv (only those of the validation cases that ran), and where and
 // how in DIR/machine.csv (DIR/machine_<cases>.csv for a run of some --scenes)
 // (default DIR out/bench; --csv PATH sets the main sweep table's path).
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <thread>
@@ -49,6 +50,26 @@ mn::bench::CsvTable machineTable(const mn::bench::SweepOptions& o, const std::st
     return t;
 }
 
+// A run of some validation cases (--scenes) rewrites only those cases' rows of a table that
+// every case shares (validation.csv, validation_order.csv): the rows of the cases it did not
+// run are kept from the file at `path`, when it has the same columns.
+mn::bench::CsvTable keepOtherCases(const mn::bench::CsvTable& fresh, const std::string& path,
+                                   const std::vector<std::string>& ran) {
+    std::ifstream in(path);
+    if (ran.empty() || !in) return fresh;
+    std::stringstream text;
+    text << in.rdbuf();
+    const mn::bench::CsvData old = mn::bench::parseCsv(text.str());
+    if (old.header != fresh.header()) return fresh;
+    const std::size_t kase = fresh.column("case");
+    mn::bench::CsvTable merged(fresh.header());
+    for (const auto& row : old.rows)
+        if (std::find(ran.begin(), ran.end(), row[kase]) == ran.end())
+            merged.addRow(std::vector<mn::bench::CsvCell>(row.begin(), row.end()));
+    for (const auto& row : fresh.rows()) merged.addRow(row);
+    return merged;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -65,7 +86,7 @@ int main(int argc, char** argv) {
     app.add_option("--max-particles", options.maxParticles,
                    "scaling: largest particle count (10000..1000000; default 1000000)")
         ->check(CLI::Range(std::size_t(10000), std::size_t(1000000)));
-    app.add_option("--scenes", scenes, "sweep: comma-separated cases (tank,dambreak,bubble,drop); validation: hydrostatic,dambreak,anchor,voices");
+    app.add_option("--scenes", scenes, "sweep: comma-separated cases (tank,dambreak,bubble,drop); validation: hydrostatic,dambreak,laplace,drop,anchor,voices");
     app.add_option("--solvers", solvers, "comma-separated pressure solvers (default: all)");
     app.add_flag("--no-one-thread", noOneThread, "sweep: skip the 1-thread timing runs");
     app.add_option("--case", oneCase,
@@ -149,14 +170,19 @@ int main(int argc, char** argv) {
             std::cout << "validation" << std::endl;
             const mn::bench::ValidationTables v = mn::bench::runValidation(options);
             // Only the tables of the cases that ran: a run of some cases (--scenes) leaves
-            // the other cases' files in DIR as they are.
+            // the other cases' files in DIR as they are, and their rows of the shared tables.
             const std::pair<const mn::bench::CsvTable*, const char*> tables[] = {
                 {&v.runs, "validation"},          {&v.profile, "validation_profile"},
                 {&v.front, "validation_front"},   {&v.reference, "validation_reference"},
                 {&v.order, "validation_order"},   {&v.anchor, "validation_anchor"},
-                {&v.voices, "validation_voices"}};
-            for (const auto& [table, name] : tables)
-                if (!table->rows().empty()) table->write(out + "/" + name + ".csv");
+                {&v.voices, "validation_voices"},    {&v.laplace, "validation_laplace"},
+                {&v.drop, "validation_drop"},        {&v.dropSeries, "validation_drop_series"}};
+            for (const auto& [table, name] : tables) {
+                if (table->rows().empty()) continue;
+                const std::string path = out + "/" + name + ".csv";
+                const bool shared = table == &v.runs || table == &v.order;
+                (shared ? keepOtherCases(*table, path, options.scenes) : *table).write(path);
+            }
         }
     } catch (const std::exception& e) {
         std::cerr << "bench_sweep: " << e.what() << "\n";
