@@ -134,7 +134,8 @@ bool isNonFiniteMessage(const std::string& m) {
 
 }  // namespace
 
-CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep, const std::function<bool()>& done) {
+CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep, const std::function<bool()>& done,
+                   const StartHook& onStart) {
     CaseResult R;
     R.spec = spec;
     const nlohmann::json scene = sceneJson(spec);
@@ -204,6 +205,7 @@ CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep, const std::
     const bool hydrostatic = spec.scene == "tank" || spec.hydrostatic;
     try {
         twoPhase.initialize(*jobs);
+        if (onStart) onStart(sim);
         R.energyStart = kineticEnergy(sim) + potentialEnergy(sim);
         const Clock::time_point wall0 = Clock::now();
         double t = 0;

@@ -60,6 +60,11 @@ using StepObserver = std::function<void(const sph::Simulation&)>;
 
 // `done`, when given, is asked after every step: true ends the run there (a case that
 // has measured what it needs); the simulated time is then less than spec.duration.
-CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep = {}, const std::function<bool()>& done = {});
+// `onStart`, when given, is called once after initialisation, before the first step (a
+// case's initial state, e.g. an oscillating drop's velocity field); outside the timed region.
+using StartHook = std::function<void(sph::Simulation&)>;
+
+CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep = {}, const std::function<bool()>& done = {},
+                   const StartHook& onStart = {});
 
 }  // namespace mn::bench

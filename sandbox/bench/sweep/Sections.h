@@ -22,6 +22,9 @@
 //              validation_rise_order.csv (a resolved bubble's rise against the
 //              spherical-cap terminal speed, its own Pareto front and convergence
 //              order; RiseValidation.cpp)
+//              validation_laplace.csv (a resting bubble's pressure jump per run),
+//              validation_drop.csv and validation_drop_series.csv (an oscillating
+//              drop's fit per run and its elongation against time)
 #include <functional>
 #include <string>
 #include <vector>
@@ -60,8 +63,9 @@ struct ValidationTables {
     CsvTable runs{{"x"}}, profile{{"x"}}, front{{"x"}}, reference{{"x"}}, order{{"x"}}, anchor{{"x"}};
     CsvTable voices{{"x"}};
     CsvTable rise{{"x"}}, riseTrack{{"x"}}, riseOrder{{"x"}};
+    CsvTable laplace{{"x"}}, drop{{"x"}}, dropSeries{{"x"}};
 };
-// Runs the cases --scenes names (hydrostatic, dambreak, anchor, voices, rise; empty: all);
+// Runs the cases --scenes names (hydrostatic, dambreak, laplace, drop, anchor, voices, rise; empty: all);
 // the tables of the cases not run stay empty.
 ValidationTables runValidation(const SweepOptions& options);
 // The voices case alone: one row per rendered voice (VoiceValidation.cpp).
