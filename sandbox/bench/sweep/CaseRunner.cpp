@@ -13,6 +13,7 @@
 #if MN_SWEEP_HAVE_BUBBLES
 #include "minnaert/bubbles/BubbleClusterer.h"
 #include "minnaert/bubbles/BubbleTracker.h"
+#include "minnaert/bubbles/BubblesConfig.h"
 #include "minnaert/bubbles/SubgridBubbles.h"
 #endif
 #if MN_SWEEP_HAVE_SURFACE
@@ -170,9 +171,12 @@ CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep) {
         clusterer = makeClusterer();
         tracker = std::make_unique<bubbles::BubbleTracker>();
         if (spec.subgrid) {
-            bubbles::SubgridConfig sc;
-            sc.liquidParticleVolume = float(spec.spacing * spec.spacing * spec.spacing);
-            subgrid = std::make_unique<bubbles::SubgridBubbles>(sc);
+            // The scene's own bubbles and acoustics keys (medium, gravity, subgrid), as the
+            // sandbox reads them; particle volumes from the spec's spacing.
+            ConfigReader bubblesReader = ConfigReader::fromString(scene.dump(), reader.source());
+            bubbles::BubblesConfig bc = bubbles::readBubblesConfig(bubblesReader);
+            bubbles::applySpacing(bc, float(spec.spacing));
+            subgrid = std::make_unique<bubbles::SubgridBubbles>(bc.subgrid);
         }
     }
     std::vector<Entity> ids;
@@ -207,6 +211,10 @@ CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep) {
                 sim.step(*jobs, dt);
                 twoPhase.afterStep(*jobs, dt);
                 stepSeconds += secondsSince(s0);
+                const sph::twophase::TwoPhaseDiagnostics& air2 = twoPhase.diagnostics();
+                R.maxVoids = std::max(R.maxVoids, air2.voids);
+                if (std::isnan(R.firstEntrainment) && (air2.airCreated > 0 || air2.entrainedSubgrid > 0))
+                    R.firstEntrainment = sim.time();
                 particleSteps += double(n);
                 const Clock::time_point o0 = Clock::now();
                 if (onStep) onStep(sim);
@@ -248,7 +256,12 @@ CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep) {
                 for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = sim.table().entityAt(i);
                 events.clear();
                 tracker->update(t, set, ids, events);
-                if (subgrid) subgrid->update(*jobs, t, spec.frame, *clusterer, c.position.span(), ids, events);
+                if (subgrid) {
+                    subgrid->update(*jobs, t, spec.frame, *clusterer, c.position.span(), ids, events);
+                    for (const bubbles::Impact& im : subgrid->impacts())
+                        R.impacts.push_back({im.time, im.speed, im.diameter, im.numbers.froude, im.numbers.weber,
+                                             int(im.regime), im.spawned});
+                }
                 for (const auto& e : events) {
                     ++R.bubbleEvents;
                     if (e.kind == bubbles::BubbleEventKind::Created && (e.flags & bubbles::kSubgrid))
@@ -275,6 +288,8 @@ CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep) {
         classifier.observeError(e.what(), isNonFiniteMessage(e.what()));
     }
 
+    R.airCreated = twoPhase.diagnostics().airCreated;
+    R.voidsHandedOver = twoPhase.diagnostics().entrainedSubgrid;
     R.verdict = classifier.verdict();
     R.reason = classifier.reason();
     R.simulatedSeconds = sim.time();

@@ -8,6 +8,7 @@
 // the run with verdict nan (non-finite) or stalled (too many substeps).
 // Cost = wall time of stepping and per-frame systems / simulated time (an
 // observer's time excluded).
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -49,6 +50,18 @@ struct CaseResult {
     double maxBubbleRadius = 0;     // [m]
     std::uint64_t bubbleEvents = 0; // tracker events over the run
     std::uint64_t subgridSpawned = 0;  // sub-grid bubble Created events
+    // Resolved entrainment (twophase::TwoPhaseDiagnostics): air particles the life cycle
+    // made in closed voids, voids below the resolved size handed over at once, the most
+    // closed voids at one search, and the first step that made either [s].
+    std::size_t airCreated = 0, voidsHandedOver = 0, maxVoids = 0;
+    double firstEntrainment = NAN;
+    // Drop impacts the sub-grid model detected (SubgridBubbles::impacts()).
+    struct Impact {
+        double time = 0, speed = 0, diameter = 0, froude = 0, weber = 0;  // [s], [m/s], [m]
+        int regime = 0;     // 0 none, 1 regular, 2 irregular (bubbles::ImpactRegime)
+        unsigned spawned = 0;  // sub-grid bubbles it made
+    };
+    std::vector<Impact> impacts;
     double bubblesMs = 0, surfaceMs = 0;  // per-frame systems, summed [ms]
     std::size_t surfaceTriangles = 0;     // last frame
 };

@@ -53,10 +53,24 @@ Geometry fileGeometry(const json& scene, const std::string& path) {
         g.bz1 = std::max(g.bz1, b["max"][2].get<double>());
     }
     if (!(g.bx1 > g.bx0)) throw std::runtime_error("bench_sweep: scene file '" + path + "' has no box fluid block");
+    // The first drop (its kinetic energy and speed belong to the energy budget).
+    const json drops = scene.value("drops", json::array());
+    if (drops.is_array() && !drops.empty() && drops[0].is_object()) {
+        const json& d = drops[0];
+        g.dropR = d.value("radius", 0.0);
+        if (d.contains("center") && d["center"].is_array() && d["center"].size() == 3) g.dropY = d["center"][1].get<double>();
+        if (d.contains("velocity") && d["velocity"].is_array() && d["velocity"].size() == 3)
+            g.dropV = d["velocity"][1].get<double>();
+    }
     return g;
 }
 
 Geometry geometry(const CaseSpec& s);
+
+bool hasScene(const CaseSpec& s) { return !s.sceneFile.empty() || !s.sceneObject.is_null(); }
+// The scene of a case that names one (file or object); its label for messages.
+json givenScene(const CaseSpec& s) { return s.sceneObject.is_null() ? readSceneFile(s.sceneFile) : s.sceneObject; }
+std::string sceneLabel(const CaseSpec& s) { return s.sceneObject.is_null() ? s.sceneFile : "bench_sweep:" + s.scene; }
 
 Geometry geometry(const std::string& scene) {
     if (scene == "tank") return {0.10, 0.15, 0.10, -0.05, 0.05, 0.10, -0.05, 0.05};
@@ -80,12 +94,12 @@ Geometry geometry(const std::string& scene) {
 }
 
 Geometry geometry(const CaseSpec& s) {
-    return s.sceneFile.empty() ? geometry(s.scene) : fileGeometry(readSceneFile(s.sceneFile), s.sceneFile);
+    return !hasScene(s) ? geometry(s.scene) : fileGeometry(givenScene(s), sceneLabel(s));
 }
 
 double liquidDensity(const CaseSpec& s) {
-    if (s.sceneFile.empty()) return kLiquidRestDensity;
-    return readSceneFile(s.sceneFile).value("liquid", json::object()).value("restDensity", kLiquidRestDensity);
+    if (!hasScene(s)) return kLiquidRestDensity;
+    return givenScene(s).value("liquid", json::object()).value("restDensity", kLiquidRestDensity);
 }
 
 double airDensity(const CaseSpec& s) {
@@ -97,9 +111,9 @@ double airDensity(const CaseSpec& s) {
 json sceneJson(const CaseSpec& s) {
     if (!(s.spacing > 0) || !(s.duration > 0) || !(s.dtFactor > 0))
         throw std::invalid_argument("bench_sweep: spacing, duration and dtFactor must be positive");
-    if (!s.sceneFile.empty()) {
-        json scene = readSceneFile(s.sceneFile);
-        fileGeometry(scene, s.sceneFile);  // checks the container and blocks
+    if (hasScene(s)) {
+        json scene = givenScene(s);
+        fileGeometry(scene, sceneLabel(s));  // checks the container and blocks
         scene["spacing"] = s.spacing;
         if (!scene.contains("solver") || !scene["solver"].is_object()) scene["solver"] = json::object();
         // Keys that only one method reads would be a scene error for another.

@@ -13,7 +13,8 @@
 //             pool filled 5 cm deep, entraining air; error = bubble count and radius
 //             against a finer run
 // A case may instead name a scene file (CaseSpec::sceneFile, the validation cases
-// of scenes/validation/): the file is read as it stands, with its spacing and
+// of scenes/validation/), or carry a scene made in code (CaseSpec::sceneObject, the
+// drop-impact grid): the scene is read as it stands, with its spacing and
 // solver method replaced by the spec's; its energy budget, liquid height and
 // length come from its container and box fluid blocks.
 // SI units. The time-step factor multiplies the step the adaptive controller
@@ -30,6 +31,7 @@ namespace mn::bench {
 struct CaseSpec {
     std::string scene = "tank";   // tank | dambreak | bubble | drop, or a label when sceneFile is set
     std::string sceneFile;        // a scene JSON file to run instead of the built-in case
+    nlohmann::json sceneObject;   // or a scene given whole (not null: run as a scene file is)
     bool hydrostatic = false;     // measure the hydrostatic pressure error (always for "tank")
     std::string solver = "dfsph"; // a name of mn::sph::pressureSolverNames()
     double spacing = 0.01;        // particle spacing [m]
