@@ -21,6 +21,9 @@ PNG charts (and SVG with --svg) into CHART_DIR:
   validation_voices  rendered bubble voices measured from their WAV against Minnaert's
                      frequency, Devin's damping and the glide model, and the error
                      against the mixer's cost per voice (validation_voices.csv)
+  validation_impact  drop impacts in Froude-Weber space against the regular-entrainment
+                     band, and the measured impact numbers' error against cost
+                     (validation_impact.csv; impact_chart.py)
 With --page, the tables between <!-- BEGIN name --> and <!-- END name --> markers
 in that Markdown file are regenerated from the CSVs (the rest is left alone).
 A CSV_DIR written by `bench_sweep --only validation` fills the validation_*
@@ -40,6 +43,9 @@ import matplotlib.ticker
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import impact_chart  # noqa: E402
 
 plt.rcParams.update({"svg.hashsalt": "minnaert", "font.size": 8, "figure.dpi": 90})
 METADATA_PNG = {"Software": None}
@@ -641,6 +647,14 @@ def page_tables(d):
                                           f"(validation, voices only), on {m.get('cpu', '?')} with "
                                           f"{fmt(m.get('hardware threads', '?'))} hardware threads; bench_sweep took "
                                           f"{fmt(m.get('run time [s]', '?'))} s.")
+    if d.get("validation_impact"):
+        t.update(impact_chart.impact_tables(d["validation_impact"], num, fmt, table))
+    if d.get("machine_impact"):  # bench_sweep --only validation --scenes impact
+        m = {r["key"]: r["value"] for r in d["machine_impact"]}
+        t["validation_impact_machine"] = (f"Last run: {m.get('configuration', '?')} configuration "
+                                          f"(validation, impact only), on {m.get('cpu', '?')} with "
+                                          f"{fmt(m.get('hardware threads', '?'))} hardware threads; bench_sweep took "
+                                          f"{fmt(m.get('run time [s]', '?'))} s.")
     if "machine" in t and d.get("machine") and any(r["key"] == "parts" and r["value"] == "validation"
                                                    for r in d["machine"]):
         t["validation_machine"] = t.pop("machine")
@@ -671,7 +685,7 @@ def main():
     WRITE_SVG = args.svg
     names = ["machine", "sweep", "sweep_runs", "stability", "scaling", "sound_oscillator", "sound_radius", "knobs",
              "validation", "validation_profile", "validation_front", "validation_reference", "validation_order",
-             "validation_anchor", "validation_voices", "machine_voices"]
+             "validation_anchor", "validation_voices", "machine_voices", "validation_impact", "machine_impact"]
     d = {n: read(os.path.join(args.csv_dir, n + ".csv")) for n in names}
     if not any(d.values()):
         print(f"make_charts: no bench_sweep CSV in {args.csv_dir}", file=sys.stderr)
@@ -691,6 +705,8 @@ def main():
                          d["validation_order"], d["validation_anchor"], args.chart_dir)
     if d["validation_voices"]:
         chart_voices(d["validation_voices"], args.chart_dir)
+    if d["validation_impact"]:
+        impact_chart.chart_impact(d["validation_impact"], args.chart_dir, num, finite, save)
     if args.page:
         update_page(args.page, page_tables(d))
     return 0

@@ -196,12 +196,14 @@ TEST_CASE("validation: the chart script draws the validation chart and fills the
     t.reference.write((dir / "validation_reference.csv").string());
     t.order.write((dir / "validation_order.csv").string());
     t.voices.write((dir / "validation_voices.csv").string());
+    t.impact.write((dir / "validation_impact.csv").string());
     {
         std::ofstream page(dir / "page.md");
         page << "<!-- BEGIN validation_hydrostatic -->\n<!-- END validation_hydrostatic -->\n"
                 "<!-- BEGIN validation_dambreak -->\n<!-- END validation_dambreak -->\n"
                 "<!-- BEGIN validation_voices -->\n<!-- END validation_voices -->\n"
-                "<!-- BEGIN validation_voices_cost -->\n<!-- END validation_voices_cost -->\n";
+                "<!-- BEGIN validation_voices_cost -->\n<!-- END validation_voices_cost -->\n"
+                "<!-- BEGIN validation_impact_pipeline -->\n<!-- END validation_impact_pipeline -->\n";
     }
     const std::string cmd = py + " " + std::string(MN_SOURCE_DIR) + "/docs/charts/make_charts.py " + dir.string() + " " +
                             (dir / "charts").string() + " --page " + (dir / "page.md").string() + " > " +
@@ -213,6 +215,9 @@ TEST_CASE("validation: the chart script draws the validation chart and fills the
     const fs::path voices = dir / "charts" / "validation_voices.png";
     REQUIRE(fs::exists(voices));
     CHECK(fs::file_size(voices) > 1000);
+    const fs::path impact = dir / "charts" / "validation_impact.png";
+    REQUIRE(fs::exists(impact));
+    CHECK(fs::file_size(impact) > 1000);
     std::ifstream f(dir / "page.md");
     const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
     CHECK(text.find("| dfsph | 0.0146 | 1 | 1000 |") != std::string::npos);
@@ -220,5 +225,63 @@ TEST_CASE("validation: the chart script draws the validation chart and fills the
     // The voices' blocks: a row per default-oscillator voice, one per oscillator setting.
     CHECK(text.find("| devin | 0.1 | 1 |") != std::string::npos);
     CHECK(text.find("| none | 16 |") != std::string::npos);
+    // The impact pipeline's block: a row per scaled impact, the middle of the band fired regular.
+    CHECK(text.find("| in | ") != std::string::npos);
+    CHECK(text.find("| regular | 1 |") != std::string::npos);
     fs::remove_all(dir);
+}
+
+TEST_CASE("validation: a drop impact's resolved air comes from the impact, and the sub-grid model fires the band's regime") {
+    const Runs v{parseCsv(quickTables().impact.toString())};
+    auto num = [&](const std::vector<std::string>& row, const char* name) { return std::stod(row[v.col(name)]); };
+    auto text = [&](const std::vector<std::string>& row, const char* name) { return row[v.col(name)]; };
+    int resolved = 0, pool = 0, pipeline = 0;
+    for (const auto& row : v.data.rows) {
+        const std::string part = text(row, "part");
+        INFO(part << " d " << text(row, "diameter") << " V " << text(row, "speed") << " Fr " << text(row, "froude")
+                  << " We " << text(row, "weber") << " (" << text(row, "band") << "): contact "
+                  << text(row, "contact_time") << " s, first air " << text(row, "first_entrainment") << " s, air "
+                  << text(row, "air_created") << ", measured V " << text(row, "speed_measured") << " d "
+                  << text(row, "diameter_measured") << " Fr " << text(row, "froude_measured") << " We "
+                  << text(row, "weber_measured") << " -> " << text(row, "regime_measured") << " ("
+                  << text(row, "spawned") << " bubbles)");
+        REQUIRE(text(row, "verdict") == "stable");
+        if (part == "pool") {
+            // The pool alone, as long as the impact runs: its settling closes no void. Were
+            // the impact runs' air made by the pool's noise, it would show here.
+            CHECK(num(row, "air_created") == 0);
+            CHECK(num(row, "voids_handed_over") == 0);
+            CHECK(num(row, "max_voids") == 0);
+            ++pool;
+            continue;
+        }
+        // Every impact is seen by the sub-grid detection, and its measured speed and
+        // diameter give Fr and We within 20 % (measured: 5-11 % at 4-6 particles across;
+        // the speed is the drop's a frame before contact, the diameter its lattice count's).
+        REQUIRE(num(row, "impacts") >= 1);
+        CHECK(std::abs(num(row, "weber_log_error")) < 0.2);
+        CHECK(std::abs(num(row, "froude_log_error")) < 0.2);
+        // The regime fired is the band's for the set numbers (every quick point lies 20 % or
+        // more inside its region, beyond the measurement's error).
+        const std::string band = text(row, "band"), fired = text(row, "regime_measured");
+        if (band == "below") CHECK(fired == "none");
+        if (band == "in") CHECK(fired == "regular");
+        if (band == "above") CHECK(fired == "irregular");
+        if (band == "below") CHECK(num(row, "spawned") == 0);
+        if (band == "in") CHECK(num(row, "spawned") == 1);  // one bubble a drop (Pumphrey & Elmore 1990)
+        if (part == "resolved") {
+            // A 1 mm drop at rain's terminal speed (in the band, 4 spacings across) and a 6 cm
+            // one at 2.5 m/s (water: We = Bo Fr with Bo ~ 480, far above it). Resolved air,
+            // where there is any, appears after the contact, not before (the pool's noise).
+            if (num(row, "air_created") > 0) CHECK(num(row, "first_entrainment") >= num(row, "contact_time") - num(row, "frame"));
+            ++resolved;
+        } else {
+            // Scaled analogue at Fr = 100: half the band's lower edge, its middle, twice its top.
+            CHECK(num(row, "agrees") == 1);
+            ++pipeline;
+        }
+    }
+    CHECK(resolved == 2);
+    CHECK(pool == 1);
+    CHECK(pipeline == 3);
 }

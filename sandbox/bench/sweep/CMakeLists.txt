@@ -10,6 +10,7 @@ target_include_directories(mn_bench_stability PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(mn_bench_stability PRIVATE minnaert::flags)
 add_library(mn_bench_sweep_core STATIC
   CaseRunner.cpp
+  ImpactValidation.cpp
   Csv.cpp
   KnobSection.cpp
   Pareto.cpp

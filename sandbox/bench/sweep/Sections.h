@@ -18,6 +18,8 @@
 //              validation_anchor.csv (the reference library's dam break beside ours),
 //              validation_voices.csv (rendered bubble voices against Minnaert's
 //              frequency, Devin's damping and the glide model; VoiceValidation.cpp)
+//              validation_impact.csv (drop impacts against the regular-entrainment band
+//              in Froude-Weber space; ImpactValidation.cpp)
 #include <functional>
 #include <string>
 #include <vector>
@@ -55,12 +57,23 @@ double mixerNsPerVoiceSample(const std::string& interpolation, int tableLength, 
 struct ValidationTables {
     CsvTable runs{{"x"}}, profile{{"x"}}, front{{"x"}}, reference{{"x"}}, order{{"x"}}, anchor{{"x"}};
     CsvTable voices{{"x"}};
+    CsvTable impact{{"x"}};
 };
-// Runs the cases --scenes names (hydrostatic, dambreak, anchor, voices; empty: all);
+// Runs the cases --scenes names (hydrostatic, dambreak, anchor, voices, impact; empty: all);
 // the tables of the cases not run stay empty.
 ValidationTables runValidation(const SweepOptions& options);
 // The voices case alone: one row per rendered voice (VoiceValidation.cpp).
 CsvTable runVoiceValidation(const SweepOptions& options);
+// The drop-impact case alone: one row per run (ImpactValidation.cpp).
+CsvTable runImpactValidation(const SweepOptions& options);
+// Oguz & Prosperetti 1990's regular-entrainment band at a Froude number: the Weber
+// numbers 41.3 Fr^0.179 and 48.3 Fr^0.247 (Fr = V^2 / (g d), We = rho V^2 d / sigma,
+// d the drop diameter); "below", "in" or "above" for a point.
+struct ImpactBand {
+    double lower, upper;
+};
+ImpactBand impactBand(double froude);
+const char* impactBandRegion(double froude, double weber);
 
 // Default settings marked on the charts.
 inline constexpr const char* kDefaultSolver = "dfsph";

@@ -6,6 +6,8 @@
 //   dambreak     dam_break_koshizuka_oka.json: surge front Z/a against
 //                T = t sqrt(2 g / a), against the experiments of Koshizuka & Oka
 //                (1996) and Martin & Moyce (1952)
+//   impact       drop impacts in Froude-Weber space against Oguz & Prosperetti's
+//                regular-entrainment band (ImpactValidation.cpp)
 //   anchor       scenes/dam_break_reference.json (the reference SPH library's own
 //                scene): cost and density error beside that library's figures
 #include <algorithm>
@@ -122,7 +124,7 @@ std::vector<CaseSpec> damBreakRuns(const SweepOptions& o) {
 bool wanted(const SweepOptions& o, const std::string& solver) {
     return o.solvers.empty() || std::find(o.solvers.begin(), o.solvers.end(), solver) != o.solvers.end();
 }
-// --scenes hydrostatic,dambreak,anchor,voices picks validation cases (empty: all).
+// --scenes hydrostatic,dambreak,anchor,voices,impact picks validation cases (empty: all).
 bool wantedCase(const SweepOptions& o, const char* name) {
     return o.scenes.empty() || std::find(o.scenes.begin(), o.scenes.end(), name) != o.scenes.end();
 }
@@ -268,6 +270,11 @@ ValidationTables runValidation(const SweepOptions& o) {
     if (wantedCase(o, "voices")) {
         say(o, "validation: bubble voices (Minnaert, Devin 1959, glide)");
         T.voices = runVoiceValidation(o);
+    }
+
+    if (wantedCase(o, "impact")) {
+        say(o, "validation: drop impacts against Oguz & Prosperetti's band");
+        T.impact = runImpactValidation(o);
     }
 
     // Long table with the Pareto front per case and metric (signed bias: no front).

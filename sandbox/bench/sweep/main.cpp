@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
     app.add_option("--max-particles", options.maxParticles,
                    "scaling: largest particle count (10000..1000000; default 1000000)")
         ->check(CLI::Range(std::size_t(10000), std::size_t(1000000)));
-    app.add_option("--scenes", scenes, "sweep: comma-separated cases (tank,dambreak,bubble,drop); validation: hydrostatic,dambreak,anchor,voices");
+    app.add_option("--scenes", scenes, "sweep: comma-separated cases (tank,dambreak,bubble,drop); validation: hydrostatic,dambreak,anchor,voices,impact");
     app.add_option("--solvers", solvers, "comma-separated pressure solvers (default: all)");
     app.add_flag("--no-one-thread", noOneThread, "sweep: skip the 1-thread timing runs");
     app.add_option("--case", oneCase,
@@ -154,7 +154,8 @@ int main(int argc, char** argv) {
                 {&v.runs, "validation"},          {&v.profile, "validation_profile"},
                 {&v.front, "validation_front"},   {&v.reference, "validation_reference"},
                 {&v.order, "validation_order"},   {&v.anchor, "validation_anchor"},
-                {&v.voices, "validation_voices"}};
+                {&v.voices, "validation_voices"},
+                {&v.impact, "validation_impact"}};
             for (const auto& [table, name] : tables)
                 if (!table->rows().empty()) table->write(out + "/" + name + ".csv");
         }
