@@ -63,7 +63,8 @@ def chart_impact(rows, out_dir, num, finite, save):
     ax.set_xlabel("Fr = V^2 / (g d)")
     ax.set_ylabel("We = rho V^2 d / sigma")
     ax.set_title("Drop impacts in Froude-Weber space")
-    ax.legend(fontsize=6, loc="upper left")
+    ax.set_ylim(10, 5e4)
+    ax.legend(fontsize=6, loc="upper right")
     ax.grid(True, which="both", alpha=0.2)
 
     pipe = [r for r in rows if r["part"] == "pipeline" and finite(num(r["weber_log_error"]))]
@@ -105,8 +106,8 @@ def impact_tables(rows, num, fmt, table):
     res = [r for r in rows if r["part"] in ("resolved", "pool")]
     t["validation_impact_resolved"] = table(
         ["spacing [m]", "d [m]", "d / spacing", "V [m/s]", "Fr", "We", "band", "particles", "cost 2 thr",
-         "contact [s]", "first air [s]", "air depth [d]", "first void radius [d]", "air at 2 d/V", "air made",
-         "air after 2 d/V", "sub-grid regime", ""],
+         "contact [s]", "first air [s]", "air depth [d]", "first void radius [d]", "air made by 2 d/V", "air made",
+         "more after 2 d/V", "sub-grid regime", ""],
         [[fmt(r["spacing"]), fmt(r["diameter"]), fmt(r["particles_across"]), fmt(r["speed"]), fmt(r["froude"]),
           fmt(r["weber"]), r["band"] if r["part"] == "resolved" else "pool, no drop", fmt(r["particles"], 6),
           fmt(r["cost_2t"]), fmt(r["contact_time"]), fmt(r["first_entrainment"]), fmt(r["air_depth"], 2),

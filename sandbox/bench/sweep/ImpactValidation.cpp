@@ -26,6 +26,8 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <set>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -73,8 +75,9 @@ struct Placed {
 };
 
 // A box pool poolWidth x poolWidth d wide, poolDepth d deep, closed, with the drop
-// released after `settle` two spacings above the surface, its initial speed set so
-// that it reaches the surface at `speed` (free fall).
+// appearing after `settle` with its bottom max(6 spacings, 2.5 frames of flight) above
+// the surface, its initial speed set so that it reaches the surface at `speed` (free fall).
+// The SPH's air has water's surface tension; `sigma` is the bubbles module's medium.
 Placed placeImpact(const ImpactSetup& s) {
     const double unit = s.diameter > 0 ? s.diameter : s.reference;
     const double W = s.poolWidth * unit, D = s.poolDepth * unit;
@@ -108,7 +111,7 @@ Placed placeImpact(const ImpactSetup& s) {
                                                                {"radius", s.diameter / 2},
                                                                {"velocity", {0.0, -v0, 0.0}},
                                                                {"time", s.settle}}});
-        // A drop up to 9 particles across is a "drop" to the sub-grid detection.
+        // A drop up to about 12 particles across (1000 particles) is a "drop" to the detection.
         scene["bubbles"] = {{"subgrid", {{"maxDropParticles", 1000}}}};
         p.contact = s.settle + (s.speed - v0) / s.gravity;
     } else {
@@ -122,10 +125,10 @@ Placed placeImpact(const ImpactSetup& s) {
 }  // namespace
 
 CsvTable runImpactValidation(const SweepOptions& o) {
-    CsvTable T({"part", "frame", "spacing", "diameter", "particles_across", "speed", "gravity", "sigma", "froude", "weber",
-                "band", "reference", "particles", "verdict", "cost_2t", "contact_time", "air_created",
-                "voids_handed_over", "max_voids", "first_entrainment", "air_depth", "air_radius", "air_early", "entrained", "entrained_later", "impacts", "speed_measured",
-                "diameter_measured", "froude_measured", "weber_measured", "regime_measured", "spawned",
+    CsvTable T({"part", "frame", "spacing", "diameter", "particles_across", "speed", "gravity", "sigma", "froude",
+                "weber", "band", "reference", "particles", "verdict", "cost_2t", "contact_time", "air_created",
+                "voids_handed_over", "max_voids", "first_entrainment", "air_depth", "air_radius", "air_early",
+                "entrained", "entrained_later", "impacts", "speed_measured", "diameter_measured", "froude_measured", "weber_measured", "regime_measured", "spawned",
                 "weber_log_error", "froude_log_error", "agrees", "is_default", "reason"});
     std::vector<ImpactSetup> runs;
     auto resolved = [&](double s, double d, double v) {
@@ -203,15 +206,20 @@ CsvTable runImpactValidation(const SweepOptions& o) {
         const bool drop = u.diameter > 0;
         double airDepth = NAN, airRadius = NAN;
         const double surface = u.poolDepth * (drop ? u.diameter : u.reference);
-        // Air present 2 d / V after contact: what the contact itself closed in (the crater
-        // has barely begun; regular entrainment pinches off tens of d / V later).
+        // Air made by 2 d / V after contact: what the contact itself closed in (the crater
+        // has barely begun; regular entrainment pinches off tens of d / V later). Counted
+        // as the distinct air particles seen after the steps up to then (a void's air may
+        // escape again within steps, when the void opens).
         const double early = p.contact + (drop ? 2 * u.diameter / u.speed : 0.0);
-        double airEarly = NAN;
+        std::set<std::pair<std::uint32_t, std::uint32_t>> seenEarly;
         const StepObserver observe = [&](const sph::Simulation& sim) {
-            if (std::isnan(airEarly) && sim.time() >= early) {
+            if (sim.time() <= early) {
                 const sph::ParticleView P = sim.view();
-                airEarly = 0;
-                for (std::size_t i = 0; i < P.count; ++i) airEarly += P.phase[i] != sph::kLiquid;
+                for (std::size_t i = 0; i < P.count; ++i)
+                    if (P.phase[i] != sph::kLiquid) {
+                        const Entity e = sim.table().entityAt(i);
+                        seenEarly.insert({e.index, e.generation});
+                    }
             }
             if (std::isfinite(airDepth)) return;
             const sph::ParticleView P = sim.view();
@@ -225,6 +233,7 @@ CsvTable runImpactValidation(const SweepOptions& o) {
             airRadius = std::cbrt(3.0 * double(n) / (4.0 * std::numbers::pi)) * u.spacing / unit;
         };
         const CaseResult r = runCase(spec, observe);
+        const double airEarly = double(seenEarly.size());
         const bool ok = r.verdict == Verdict::Stable;
         const double fr = drop ? u.speed * u.speed / (u.gravity * u.diameter) : NAN;
         const double we = drop ? kRho * u.speed * u.speed * u.diameter / u.sigma : NAN;
@@ -256,7 +265,7 @@ CsvTable runImpactValidation(const SweepOptions& o) {
                   u.gravity, u.sigma, fr, we, band, reference, double(r.particles), std::string(verdictName(r.verdict)),
                   ok ? r.costPerSimSecond : NAN, drop ? p.contact : NAN, double(r.airCreated),
                   double(r.voidsHandedOver), double(r.maxVoids), r.firstEntrainment, airDepth, airRadius, airEarly,
-                  entrained ? 1.0 : 0.0, std::isfinite(airEarly) && double(r.airCreated) > airEarly ? 1.0 : 0.0,
+                  entrained ? 1.0 : 0.0, double(r.airCreated) > airEarly ? 1.0 : 0.0,
                   double(r.impacts.size()), im ? im->speed : NAN, im ? im->diameter : NAN, im ? im->froude : NAN,
                   im ? im->weber : NAN, measured, im ? double(im->spawned) : NAN,
                   im ? std::log(im->weber / we) : NAN, im ? std::log(im->froude / fr) : NAN, agrees,

@@ -91,6 +91,7 @@ public:
     // ---- access ----
     World& world() { return *world_; }
     Table& table() { return *table_; }
+    const Table& table() const { return *table_; }
     const ParticleColumns& columns() const { return cols_; }
     ParticleView view() const { return viewOf(cols_); }
     std::size_t particleCount() const { return table_->size(); }
