@@ -29,6 +29,9 @@ PNG charts (and SVG with --svg) into CHART_DIR:
   validation_rise    a resolved rising bubble against the spherical-cap terminal speed:
                      centroid against time, speed against resolution, error against
                      cost (validation_rise*.csv; rise_charts.py)
+  validation_impact  drop impacts in Froude-Weber space against the regular-entrainment
+                     band, and the measured impact numbers' error against cost
+                     (validation_impact.csv; impact_chart.py)
 With --page, the tables between <!-- BEGIN name --> and <!-- END name --> markers
 in that Markdown file are regenerated from the CSVs (the rest is left alone).
 A CSV_DIR written by `bench_sweep --only validation` fills the validation_*
@@ -51,6 +54,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rise_charts  # noqa: E402
+import impact_chart  # noqa: E402
 
 plt.rcParams.update({"svg.hashsalt": "minnaert", "font.size": 8, "figure.dpi": 90})
 METADATA_PNG = {"Software": None}
@@ -806,6 +810,14 @@ def page_tables(d):
                                           f"(validation, voices only), on {m.get('cpu', '?')} with "
                                           f"{fmt(m.get('hardware threads', '?'))} hardware threads; bench_sweep took "
                                           f"{fmt(m.get('run time [s]', '?'))} s.")
+    if d.get("validation_impact"):
+        t.update(impact_chart.impact_tables(d["validation_impact"], num, fmt, table))
+    if d.get("machine_impact"):  # bench_sweep --only validation --scenes impact
+        m = {r["key"]: r["value"] for r in d["machine_impact"]}
+        t["validation_impact_machine"] = (f"Last run: {m.get('configuration', '?')} configuration "
+                                          f"(validation, impact only), on {m.get('cpu', '?')} with "
+                                          f"{fmt(m.get('hardware threads', '?'))} hardware threads; bench_sweep took "
+                                          f"{fmt(m.get('run time [s]', '?'))} s.")
     if "machine" in t and d.get("machine") and any(r["key"] == "parts" and r["value"] == "validation"
                                                    for r in d["machine"]):
         t["validation_machine"] = t.pop("machine")
@@ -837,7 +849,8 @@ def main():
     names = ["machine", "sweep", "sweep_runs", "stability", "scaling", "sound_oscillator", "sound_radius", "knobs",
              "validation", "validation_profile", "validation_front", "validation_reference", "validation_order",
              "validation_anchor", "validation_voices", "machine_voices", "validation_rise", "validation_rise_track",
-             "validation_rise_order", "validation_laplace", "validation_drop", "validation_drop_series"]
+             "validation_rise_order", "validation_laplace", "validation_drop", "validation_drop_series",
+             "validation_impact", "machine_impact"]
     d = {n: read(os.path.join(args.csv_dir, n + ".csv")) for n in names}
     if not any(d.values()):
         print(f"make_charts: no bench_sweep CSV in {args.csv_dir}", file=sys.stderr)
@@ -862,6 +875,8 @@ def main():
     if d["validation_laplace"] or d["validation_drop"]:
         chart_capillary(d["validation"], d["validation_laplace"], d["validation_drop"], d["validation_drop_series"],
                         d["validation_order"], args.chart_dir)
+    if d["validation_impact"]:
+        impact_chart.chart_impact(d["validation_impact"], args.chart_dir, num, finite, save)
     if args.page:
         tables = page_tables(d)
         tables.update(rise_charts.rise_tables(d["validation_rise"], d["validation_rise_order"]))

@@ -25,6 +25,8 @@
 //              validation_laplace.csv (a resting bubble's pressure jump per run),
 //              validation_drop.csv and validation_drop_series.csv (an oscillating
 //              drop's fit per run and its elongation against time)
+//              validation_impact.csv (drop impacts against the regular-entrainment band
+//              in Froude-Weber space; ImpactValidation.cpp)
 #include <functional>
 #include <string>
 #include <vector>
@@ -64,14 +66,25 @@ struct ValidationTables {
     CsvTable voices{{"x"}};
     CsvTable rise{{"x"}}, riseTrack{{"x"}}, riseOrder{{"x"}};
     CsvTable laplace{{"x"}}, drop{{"x"}}, dropSeries{{"x"}};
+    CsvTable impact{{"x"}};
 };
-// Runs the cases --scenes names (hydrostatic, dambreak, laplace, drop, anchor, voices, rise; empty: all);
+// Runs the cases --scenes names (hydrostatic, dambreak, laplace, drop, anchor, voices, rise, impact; empty: all);
 // the tables of the cases not run stay empty.
 ValidationTables runValidation(const SweepOptions& options);
 // The voices case alone: one row per rendered voice (VoiceValidation.cpp).
 CsvTable runVoiceValidation(const SweepOptions& options);
 // The rise case alone: fills tables.rise, riseTrack and riseOrder (RiseValidation.cpp).
 void runRiseValidation(const SweepOptions& options, ValidationTables& tables);
+// The drop-impact case alone: one row per run (ImpactValidation.cpp).
+CsvTable runImpactValidation(const SweepOptions& options);
+// Oguz & Prosperetti 1990's regular-entrainment band at a Froude number: the Weber
+// numbers 41.3 Fr^0.179 and 48.3 Fr^0.247 (Fr = V^2 / (g d), We = rho V^2 d / sigma,
+// d the drop diameter); "below", "in" or "above" for a point.
+struct ImpactBand {
+    double lower, upper;
+};
+ImpactBand impactBand(double froude);
+const char* impactBandRegion(double froude, double weber);
 
 // Default settings marked on the charts.
 inline constexpr const char* kDefaultSolver = "dfsph";

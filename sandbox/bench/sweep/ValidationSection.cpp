@@ -12,6 +12,8 @@
 //                decay against Lamb's (DropValidation.cpp)
 //   rise         rising_bubble.json: a resolved bubble's terminal speed against
 //                0.711 sqrt(g d_e) with Collins' wall factor (RiseValidation.cpp)
+//   impact       drop impacts in Froude-Weber space against Oguz & Prosperetti's
+//                regular-entrainment band (ImpactValidation.cpp)
 //   anchor       scenes/dam_break_reference.json (the reference SPH library's own
 //                scene): cost and density error beside that library's figures
 #include <algorithm>
@@ -129,7 +131,7 @@ std::vector<CaseSpec> damBreakRuns(const SweepOptions& o) {
 bool wanted(const SweepOptions& o, const std::string& solver) {
     return o.solvers.empty() || std::find(o.solvers.begin(), o.solvers.end(), solver) != o.solvers.end();
 }
-// --scenes hydrostatic,dambreak,laplace,drop,anchor,voices,rise picks validation cases (empty: all).
+// --scenes hydrostatic,dambreak,laplace,drop,anchor,voices,rise,impact picks validation cases (empty: all).
 bool wantedCase(const SweepOptions& o, const char* name) {
     return o.scenes.empty() || std::find(o.scenes.begin(), o.scenes.end(), name) != o.scenes.end();
 }
@@ -286,6 +288,10 @@ ValidationTables runValidation(const SweepOptions& o) {
     }
 
     if (wantedCase(o, "rise")) runRiseValidation(o, T);  // RiseValidation.cpp: its own tables
+    if (wantedCase(o, "impact")) {
+        say(o, "validation: drop impacts against Oguz & Prosperetti's band");
+        T.impact = runImpactValidation(o);
+    }
 
     // Long table with the Pareto front per case and metric (signed bias: no front).
     std::map<std::pair<std::string, std::string>, std::vector<std::size_t>> groups;

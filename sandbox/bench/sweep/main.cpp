@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
     app.add_option("--max-particles", options.maxParticles,
                    "scaling: largest particle count (10000..1000000; default 1000000)")
         ->check(CLI::Range(std::size_t(10000), std::size_t(1000000)));
-    app.add_option("--scenes", scenes, "sweep: comma-separated cases (tank,dambreak,bubble,drop); validation: hydrostatic,dambreak,laplace,drop,anchor,voices,rise");
+    app.add_option("--scenes", scenes, "sweep: comma-separated cases (tank,dambreak,bubble,drop); validation: hydrostatic,dambreak,laplace,drop,anchor,voices,rise,impact");
     app.add_option("--solvers", solvers, "comma-separated pressure solvers (default: all)");
     app.add_flag("--no-one-thread", noOneThread, "sweep: skip the 1-thread timing runs");
     app.add_option("--case", oneCase,
@@ -180,7 +180,7 @@ int main(int argc, char** argv) {
                 {&v.voices, "validation_voices"},    {&v.laplace, "validation_laplace"},
                 {&v.drop, "validation_drop"},        {&v.dropSeries, "validation_drop_series"},
                 {&v.rise, "validation_rise"},        {&v.riseTrack, "validation_rise_track"},
-                {&v.riseOrder, "validation_rise_order"}};
+                {&v.riseOrder, "validation_rise_order"}, {&v.impact, "validation_impact"}};
             for (const auto& [table, name] : tables) {
                 if (table->rows().empty()) continue;
                 const std::string path = out + "/" + name + ".csv";
