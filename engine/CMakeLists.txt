@@ -1,4 +1,5 @@
 add_library(minnaert_engine
+  src/Access.cpp
   src/Config.cpp
   src/Engine.cpp
   src/JobGraph.cpp

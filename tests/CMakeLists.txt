@@ -3,7 +3,7 @@ include(doctest)
 
 # One doctest main shared by every test executable.
 add_library(mn_test_main STATIC support/main.cpp)
-target_link_libraries(mn_test_main PUBLIC doctest::doctest)
+target_link_libraries(mn_test_main PUBLIC doctest::doctest minnaert::engine)
 target_include_directories(mn_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
 # mn_add_test(<name> SOURCES ... LIBS ... [LABELS ...]): a doctest executable

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "minnaert/engine/Access.h"
 #include "minnaert/engine/Module.h"
 
 namespace mn {
@@ -21,6 +22,26 @@ bool JobGraph::hasResource(const std::string& name) const {
 void JobGraph::add(SystemDesc system) {
     if (built_) throw JobGraphError("job graph: cannot add system '" + system.name + "' after build()");
     systems_.push_back(std::move(system));
+}
+
+void JobGraph::extend(const std::string& system, const std::vector<std::string>& reads,
+                      const std::vector<std::string>& writes) {
+    if (built_) throw JobGraphError("job graph: cannot extend system '" + system + "' after build()");
+    const std::int64_t i = indexOf(system);
+    if (i < 0) throw JobGraphError("job graph: cannot extend system '" + system + "': no system of that name");
+    extendAccess(systems_[static_cast<std::size_t>(i)], reads, writes);
+}
+
+void extendAccess(SystemDesc& system, const std::vector<std::string>& reads, const std::vector<std::string>& writes) {
+    auto has = [](const std::vector<std::string>& v, const std::string& r) {
+        return std::find(v.begin(), v.end(), r) != v.end();
+    };
+    for (const std::string& w : writes) {
+        std::erase(system.reads, w);  // a read-write resource goes in writes only
+        if (!has(system.writes, w)) system.writes.push_back(w);
+    }
+    for (const std::string& r : reads)
+        if (!has(system.reads, r) && !has(system.writes, r)) system.reads.push_back(r);
 }
 
 std::int64_t JobGraph::indexOf(const std::string& name) const {
@@ -106,6 +127,7 @@ void JobGraph::runNode(std::size_t i) {
     const auto t0 = std::chrono::steady_clock::now();
     {
         MN_TRACE_ZONE(ctx_->trace, systems_[i].name.c_str());
+        const access::Scope running(&systems_[i]);  // declared access is checked against it
         systems_[i].run(*ctx_);
     }
     const double ms =

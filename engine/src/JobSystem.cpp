@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "minnaert/engine/Access.h"
 #include "minnaert/engine/JobGraph.h"
 #include "minnaert/engine/Trace.h"
 
@@ -92,10 +93,12 @@ void TbbJobSystem::parallelFor(const char* name, std::size_t n, std::size_t grai
         runChunk(trace_, name, 0, n, grain, currentWorker(), body);
         return;
     }
+    const SystemDesc* system = access::current();  // the chunks run on behalf of the caller's system
     impl_->arena.execute([&] {
         tbb::parallel_for(
             tbb::blocked_range<std::size_t>(0, chunks, 1),
             [&](const tbb::blocked_range<std::size_t>& r) {
+                const access::Scope running(system);
                 const unsigned worker = currentWorker();
                 for (std::size_t c = r.begin(); c != r.end(); ++c)
                     runChunk(trace_, name, c, n, grain, worker, body);

@@ -11,6 +11,7 @@ std::vector<std::string> Table::columnNames() const {
 }
 
 std::size_t Table::add(std::size_t n, std::vector<Entity>* created) {
+    if (access::checking()) access::checkStructure(name_, "add rows");
     const std::size_t first = rows_;
     for (auto& c : columns_) c->bytes.resize((rows_ + n) * c->elemSize, std::byte{0});
     for (std::size_t k = 0; k < n; ++k) {
@@ -47,6 +48,7 @@ std::size_t Table::rowOf(Entity e) const {
 void Table::remove(Entity e) { removeRow(rowOf(e)); }
 
 void Table::removeRow(std::size_t row) {
+    if (access::checking()) access::checkStructure(name_, "remove a row");
     if (row >= rows_)
         throw StorageError("table '" + name_ + "': row " + std::to_string(row) + " out of range");
     const std::size_t last = rows_ - 1;
@@ -73,11 +75,13 @@ void Table::clear() {
 }
 
 void Table::reserve(std::size_t rows) {
+    if (access::checking()) access::checkStructure(name_, "reserve");
     for (auto& c : columns_) c->bytes.reserve(rows * c->elemSize);
     rowToEntity_.reserve(rows);
 }
 
 void Table::permute(std::span<const std::uint32_t> newToOld) {
+    if (access::checking()) access::checkStructure(name_, "permute");
     if (newToOld.size() != rows_)
         throw StorageError("table '" + name_ + "': permutation of " + std::to_string(newToOld.size()) +
                            " rows for a table of " + std::to_string(rows_));

@@ -14,9 +14,10 @@ struct Ballistic : Module {
         Table& t = r.world().addTable("bodies");
         x = t.addColumn<float>("x");
         v = t.addColumn<float>("v");
+        r.declareResource("bodies");
         r.declareResource("bodies.x");
         r.declareResource("bodies.v");
-        r.addSystem(Phase::Step, {"ballistic.integrate", {"bodies.v"}, {"bodies.x"}, [this](SystemContext& c) {
+        r.addSystem(Phase::Step, {"ballistic.integrate", {"bodies", "bodies.v"}, {"bodies.x"}, [this](SystemContext& c) {
                                       c.jobs.parallelFor("ballistic.integrate", x.size(), 256,
                                                          [&](IndexRange rg, unsigned) {
                                                              for (auto i = rg.begin; i < rg.end; ++i)

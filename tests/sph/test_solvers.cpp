@@ -421,3 +421,110 @@ TEST_CASE("SphModule runs the same step as Simulation through the engine's job g
     CHECK(s.diagnostics().kineticEnergy == direct.diagnostics().kineticEnergy);
     CHECK(engine.world().table("particles").size() == s.particleCount());
 }
+
+namespace {
+// Zones of each name recorded by `trace`.
+std::map<std::string, int> zoneCounts(Trace& trace) {
+    std::map<std::string, int> n;
+    trace.drain([&](std::size_t, const Trace::Event& e) {
+        if (e.kind == 0) ++n[e.name];
+    });
+    return n;
+}
+const char* const kStages[] = {"sph.emit",       "sph.grid",     "sph.density",  "sph.forces",
+                               "sph.divergence", "sph.pressure", "sph.integrate"};
+}  // namespace
+
+TEST_CASE("one driver: each stage is timed and traced once per step, with or without an engine") {
+    const SceneConfig cfg = test::sceneFromJson(sloshJson("dfsph"));
+    SerialJobSystem jobs;  // no trace of its own: only the systems' zones are recorded
+    {
+        Simulation sim(cfg);
+        Trace trace;
+        sim.setTrace(&trace);
+        sim.initialize(jobs);
+        for (int k = 0; k < 3; ++k) sim.step(jobs, 1e-3f);
+        const auto zones = zoneCounts(trace);
+        for (const char* s : kStages) {
+            CAPTURE(s);
+            CHECK(zones.count(s) == 1);
+            if (zones.count(s)) CHECK(zones.at(s) == 3);
+        }
+        for (const StepTimings::Entry& e : sim.timings().entries()) CHECK(e.runs == 3);
+        CHECK(sim.timings().entries().size() == std::size(kStages));
+        CHECK(sim.stageTimes().steps == 3);
+    }
+    {
+        Engine engine(jobs);
+        jobs.setTrace(nullptr);
+        auto& mod = engine.emplaceModule<SphModule>(cfg);
+        engine.build();
+        mod.simulation().setTrace(&engine.trace());  // as the sandbox does (the forces' own zones)
+        mod.initialize(jobs);
+        for (int k = 0; k < 3; ++k) engine.step(1e-3);
+        const auto zones = zoneCounts(engine.trace());
+        for (const char* s : kStages) {
+            CAPTURE(s);
+            if (zones.count(s)) CHECK(zones.at(s) == 3);
+            else CHECK(zones.count(s) == 1);
+        }
+        int timed = 0;
+        for (const StepTimings::Entry& e : engine.timings().entries())
+            if (e.name.rfind("sph.", 0) == 0) {
+                CHECK(e.runs == 3);
+                ++timed;
+            }
+        CHECK(timed == int(std::size(kStages)));
+        CHECK(mod.simulation().timings().entries().empty());  // not timed a second time
+    }
+}
+
+TEST_CASE("declared access: a force touching a column sph.forces does not declare fails, naming both") {
+    struct TouchesExtra final : Force {
+        const char* name() const override { return "test.extra"; }
+        void apply(ForceContext& ctx) override { ctx.table.column<float>("test.extra")[0] += 1.0f; }
+    };
+    const SceneConfig cfg = test::sceneFromJson(sloshJson("wcsph"));
+    SerialJobSystem jobs;
+    REQUIRE(access::checking());
+    for (const bool declared : {false, true}) {
+        CAPTURE(declared);
+        Simulation sim(cfg);
+        sim.table().addColumn<float>("test.extra");
+        sim.addForce(std::make_unique<TouchesExtra>());
+        if (declared) sim.extendStepSystem("sph.forces", {}, {"particles.test.extra"});
+        sim.initialize(jobs);
+        if (declared) {
+            CHECK_NOTHROW(sim.step(jobs, 1e-3f));
+        } else {
+            CHECK_THROWS_WITH_AS(sim.step(jobs, 1e-3f),
+                                 doctest::Contains("system 'sph.forces' touched column 'particles.test.extra'"),
+                                 AccessError);
+        }
+    }
+}
+
+TEST_CASE("a step shorter than timeStep.min coasts under the engine as in Simulation::step") {
+    const SceneConfig cfg = test::sceneFromJson(sloshJson("dfsph"));
+    SerialJobSystem jobs;
+    Engine engine(jobs);
+    auto& mod = engine.emplaceModule<SphModule>(cfg);
+    engine.build();
+    mod.initialize(jobs);
+    Simulation direct(cfg);
+    direct.initialize(jobs);
+    for (int k = 0; k < 3; ++k) {
+        engine.step(mod.nextTimeStep(jobs, 1.0f));
+        direct.step(jobs, direct.nextTimeStep(jobs, 1.0f));
+    }
+    engine.step(1e-10);
+    direct.step(jobs, 1e-10f);
+    const ParticleView a = mod.simulation().view(), b = direct.view();
+    REQUIRE(a.count == b.count);
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < a.count; ++i)
+        differ += a.position[i].x != b.position[i].x || a.position[i].y != b.position[i].y ||
+                  a.velocity[i].x != b.velocity[i].x || a.velocity[i].y != b.velocity[i].y;
+    CHECK(differ == 0);
+    CHECK(mod.simulation().diagnostics().kineticEnergy == direct.diagnostics().kineticEnergy);
+}

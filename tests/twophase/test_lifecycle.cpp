@@ -59,7 +59,6 @@ TEST_CASE("lifecycle: an enclosed void becomes air particles that carry its meas
     const std::size_t removed = carve(*scene.sim, {0, 0.07f, 0}, 0.03f);
     const float dt = scene.sim->nextTimeStep(jobs, 0.002f);
     scene.sim->step(jobs, dt);
-    scene.twoPhase->afterStep(jobs, dt);
     const auto& d = scene.diag();
     REQUIRE(d.airCreated > 0);
     const ParticleView P = scene.sim->view();

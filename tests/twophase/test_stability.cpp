@@ -47,7 +47,6 @@ Cell runCell(float ratio, float factor, const char* model, JobSystem& jobs) {
         while (t < 0.12) {
             const float dt = factor * scene.sim->nextTimeStep(jobs, 0.01f);
             scene.sim->step(jobs, dt);
-            scene.twoPhase->afterStep(jobs, dt);
             t += dt;
             const auto& d = scene.diag();
             c.maxDisp = std::max(c.maxDisp, d.maxAirDisplacement);

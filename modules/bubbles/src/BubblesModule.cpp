@@ -40,15 +40,16 @@ void BubblesModule::registerWith(Registry& registry) {
     pipeline_ = &world.addResource<BubblePipeline>("bubbles.pipeline", std::make_unique<BubblePipeline>(config_));
     Table& table = world.addTable(kTable);
     columnsOf(table);
-    for (const char* r : {"particles", "particles.position", "particles.velocity", "particles.pressure", "bubbles.set",
-                          "bubbles.events", "bubbles.subgrid", "bubbles.ring", "air.handovers"})
+    for (const char* r : {"particles", "particles.position", "particles.velocity", "particles.pressure",
+                          "particles.phase", "particles.air.volume", "bubbles.set", "bubbles.events", "bubbles.subgrid",
+                          "bubbles.ring", "air.handovers"})
         registry.declareResource(r);
     if (!config_.enabled) return;
     BubblePipeline* p = pipeline_;
     Table* t = &table;
-    const bool pressure = config_.cluster.criterion == TrappedCriterion::Pressure;
-    std::vector<std::string> clusterReads = {"particles", "particles.position", "particles.velocity"};
-    if (pressure) clusterReads.push_back("particles.pressure");
+    // The clusterer gets every column's span (pressure is used by the pressure criterion).
+    const std::vector<std::string> clusterReads = {"particles", "particles.position", "particles.velocity",
+                                                   "particles.phase", "particles.pressure", "particles.air.volume"};
     // depends on: the step's integrate (particles.position/velocity) and emit (particles).
     registry.addSystem(Phase::Frame, {"bubbles.cluster", clusterReads, {"bubbles.set"}, [p, t](SystemContext& c) {
                                           const Columns col = columnsOf(*t);
@@ -65,7 +66,7 @@ void BubblesModule::registerWith(Registry& registry) {
                                       [p](SystemContext& c) { p->track(c.time, p->idScratch(), c.dt); }});
     // depends on: bubbles.track (bubbles.set, bubbles.events).
     registry.addSystem(Phase::Frame,
-                       {"bubbles.subgrid", {"bubbles.set", "particles.position", "particles.velocity"},
+                       {"bubbles.subgrid", {"bubbles.set", "particles", "particles.position", "particles.velocity"},
                         {"bubbles.subgrid", "bubbles.events", "air.handovers"}, [p, t](SystemContext& c) {
                             const Columns col = columnsOf(*t);
                             drainHandovers(c.world, *p);

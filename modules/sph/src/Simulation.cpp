@@ -1,7 +1,8 @@
 #include "minnaert/sph/Simulation.h"
 
+#include "minnaert/engine/Module.h"
+
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -11,10 +12,6 @@
 namespace mn::sph {
 
 namespace {
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 bool finite3(Vec3f v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 const char* phaseName(std::uint8_t p) { return p == kLiquid ? "liquid" : (p == kAir ? "air" : "unknown"); }
 }  // namespace
@@ -50,6 +47,7 @@ void Simulation::setup() {
     fluidNb_.limit = std::uint32_t(8.0f * rest) + 64;
     solver_ = makePressureSolver(config_.solver);
     for (const ForceSpec& f : config_.forces) forces_.push_back(makeForce(f));
+    systems_ = stepSystems();
 }
 
 Simulation::~Simulation() = default;
@@ -203,22 +201,21 @@ void Simulation::step(JobSystem& jobs, float dt) {
         throw SimulationError(s.str());
     }
     if (!initialized_) initialize(jobs);
-    MN_TRACE_ZONE(trace_, "sph.step");
-    if (dt < config_.timeStep.minStep) {
-        // A sliver (a caller's frame end just past the last step): the particles coast.
-        // An incompressible solve over it removes the density error within dt whatever
-        // dt is, so speeds ~ error h / dt (a 6e-11 s DFSPH step turned a dam break's
-        // 0.6 J into 3e11 J).
-        stageIntegrate(jobs, dt);
-        return;
+    SystemContext ctx{jobs, *world_, trace_, timings_, time_, dt, steps_, 0};
+    if (!graph_) {
+        graph_ = std::make_unique<JobGraph>();
+        for (const SystemDesc& d : systems_) {
+            for (const auto* list : {&d.reads, &d.writes})
+                for (const std::string& r : *list) graph_->declareResource(r);
+            graph_->add(d);
+        }
+        graph_->setContext(&ctx);
+        graph_->build();
     }
-    stageEmit(jobs);
-    stageGrid(jobs);
-    stageDensity(jobs);
-    stageForces(jobs, dt);
-    stageDivergence(jobs, dt);
-    stagePressure(jobs, dt);
-    stageIntegrate(jobs, dt);
+    graph_->setContext(&ctx);
+    // Declaration order is a valid serial order (JobGraph.h); the stages are a chain.
+    for (std::size_t i = 0; i < graph_->size(); ++i) graph_->runNode(i);
+    graph_->setContext(nullptr);
 }
 
 float Simulation::stepAdaptive(JobSystem& jobs, float maxDt) {
@@ -245,6 +242,91 @@ int Simulation::advance(JobSystem& jobs, double duration) {
     return n;
 }
 
+// ---------------------------------------------------------------- systems
+
+namespace {
+// Column resources of the "particles" table (Particles.h) and the module's own.
+constexpr const char* kTable = "particles";
+const char *const kPos = "particles.position", *const kVel = "particles.velocity",
+                  *const kAcc = "particles.acceleration", *const kRho = "particles.density",
+                  *const kP = "particles.pressure", *const kPhase = "particles.phase",
+                  *const kKappa = "particles.sph.kappa", *const kKappaV = "particles.sph.kappaV";
+}  // namespace
+
+const std::vector<std::string>& Simulation::stepResources() {
+    static const std::vector<std::string> r = {kTable, kPos,   kVel,       kAcc,           kRho,
+                                               kP,     kPhase, kKappa,     kKappaV,        "sph.grid",
+                                               "sph.container", "sph.diagnostics"};
+    return r;
+}
+
+std::vector<SystemDesc> Simulation::stepSystems() {
+    Simulation* sim = this;
+    // The stages before sph.integrate take a ParticleView or a ForceContext (pointers to
+    // every SPH column), so each declares all six; which are writes follows the code
+    // (the solvers' passes: WCSPH.cpp, DFSPH.cpp).
+    return {
+        // Drops due now, the reorder by cell: adds and permutes rows.
+        {"sph.emit", {}, {kTable}, [sim](SystemContext& c) {
+             if (!sim->coasts(float(c.dt))) sim->stageEmit(c.jobs);
+         }},
+        {"sph.grid", {kTable, kPos, kPhase}, {"sph.grid", "sph.container"},
+         [sim](SystemContext& c) {
+             if (!sim->coasts(float(c.dt))) sim->stageGrid(c.jobs);
+         }},
+        // Density, then the solver's per-step factors (DFSPH alpha, WCSPH pressure).
+        {"sph.density", {kTable, kPos, kVel, kAcc, kPhase, "sph.grid", "sph.container"}, {kRho, kP, kKappa, kKappaV},
+         [sim](SystemContext& c) {
+             if (!sim->coasts(float(c.dt))) sim->stageDensity(c.jobs);
+         }},
+        {"sph.forces", {kTable, kPos, kVel, kRho, kP, kPhase, "sph.grid", "sph.container"}, {kAcc},
+         [sim](SystemContext& c) {
+             if (!sim->coasts(float(c.dt))) sim->stageForces(c.jobs, float(c.dt));
+         }},
+        // v += dt a, then the divergence solve.
+        {"sph.divergence", {kTable, kPos, kAcc, kRho, kPhase, "sph.grid", "sph.container"}, {kVel, kP, kKappaV},
+         [sim](SystemContext& c) {
+             if (!sim->coasts(float(c.dt))) sim->stageDivergence(c.jobs, float(c.dt));
+         }},
+        {"sph.pressure", {kTable, kPos, kRho, kPhase, "sph.grid", "sph.container"}, {kVel, kAcc, kP, kKappa},
+         [sim](SystemContext& c) {
+             if (!sim->coasts(float(c.dt))) sim->stagePressure(c.jobs, float(c.dt));
+         }},
+        {"sph.integrate", {kTable, kAcc, kRho, kP, kPhase}, {kPos, kVel, "sph.container", "sph.diagnostics"},
+         [sim](SystemContext& c) { sim->stageIntegrate(c.jobs, float(c.dt)); }},
+    };
+}
+
+void Simulation::addStepSystem(SystemDesc system) {
+    if (graph_) throw SimulationError("sph: step system '" + system.name + "' added after the first step");
+    systems_.push_back(std::move(system));
+}
+
+void Simulation::extendStepSystem(const std::string& name, const std::vector<std::string>& reads,
+                                  const std::vector<std::string>& writes) {
+    if (graph_) throw SimulationError("sph: step system '" + name + "' extended after the first step");
+    for (SystemDesc& d : systems_)
+        if (d.name == name) return extendAccess(d, reads, writes);
+    throw SimulationError("sph: no step system '" + name + "' to extend");
+}
+
+StageTimes Simulation::stageTimes() const {
+    StageTimes t;
+    for (const StepTimings::Entry& e : timings_.entries()) {
+        if (e.name == "sph.emit") t.emit = e.totalMs;
+        else if (e.name == "sph.grid") t.grid = e.totalMs;
+        else if (e.name == "sph.density") t.density = e.totalMs;
+        else if (e.name == "sph.forces") t.forces = e.totalMs;
+        else if (e.name == "sph.divergence") t.divergence = e.totalMs;
+        else if (e.name == "sph.pressure") t.pressure = e.totalMs;
+        else if (e.name == "sph.integrate") {
+            t.integrate = e.totalMs;
+            t.steps = e.runs;
+        }
+    }
+    return t;
+}
+
 // ---------------------------------------------------------------- stages
 
 void Simulation::reorder(JobSystem& jobs) {
@@ -255,8 +337,6 @@ void Simulation::reorder(JobSystem& jobs) {
 }
 
 void Simulation::stageEmit(JobSystem& jobs) {
-    const auto t0 = Clock::now();
-    MN_TRACE_ZONE(trace_, "sph.emit");
     if (!initialized_) initialize(jobs);
     for (std::size_t d = 0; d < config_.drops.size(); ++d) {
         if (dropDone_[d] || config_.drops[d].time > time_ + 1e-9) continue;
@@ -272,14 +352,15 @@ void Simulation::stageEmit(JobSystem& jobs) {
     }
     const int every = config_.solver.reorderInterval;
     if (every > 0 && steps_ % std::uint64_t(every) == 0 && table_->size() > 0) reorder(jobs);
-    times_.emit += msSince(t0);
 }
 
 void Simulation::stageGrid(JobSystem& jobs) {
-    const auto t0 = Clock::now();
-    MN_TRACE_ZONE(trace_, "sph.grid");
     container_.update(jobs, time_);
-    const ParticleView P = view();
+    struct {
+        std::size_t count;
+        const Vec3f* position;
+        const std::uint8_t* phase;
+    } const P{cols_.position.size(), cols_.position.data(), cols_.phase.data()};  // what sph.grid reads
     if (!gridFresh_) grid_.build(jobs, std::span<const Vec3f>(P.position, P.count), kernels_.supportRadius);
     gridFresh_ = false;
     buildFluidNeighbours(jobs, grid_, P.phase, config_.phases, kernels_.supportRadius, fluidNb_);
@@ -298,7 +379,6 @@ void Simulation::stageGrid(JobSystem& jobs) {
         for (std::size_t i = r.begin; i < r.end; ++i) localScratch_[i] = T.applyInverse(P.position[i]);
     });
     buildBoundaryNeighbours(jobs, container_.boundaryGrid(), localScratch_, kernels_.supportRadius, boundaryNb_);
-    times_.grid += msSince(t0);
 }
 
 void Simulation::computeDensity(JobSystem& jobs) {
@@ -357,49 +437,35 @@ void Simulation::computeDensity(JobSystem& jobs) {
 }
 
 void Simulation::stageDensity(JobSystem& jobs) {
-    const auto t0 = Clock::now();
-    MN_TRACE_ZONE(trace_, "sph.density");
     computeDensity(jobs);
     ForceContext ctx = context(jobs, 0);
     solver_->prepare(ctx);
-    times_.density += msSince(t0);
 }
 
 void Simulation::stageForces(JobSystem& jobs, float dt) {
-    const auto t0 = Clock::now();
-    MN_TRACE_ZONE(trace_, "sph.forces");
     ForceContext ctx = context(jobs, dt);
     Vec3f* a = ctx.particles.acceleration;
     jobs.parallelFor("sph.forces.clear", ctx.particles.count, 16384, [&](IndexRange r, unsigned) {
         for (std::size_t i = r.begin; i < r.end; ++i) a[i] = Vec3f{};
     });
     for (const auto& f : forces_) f->apply(ctx);
-    times_.forces += msSince(t0);
 }
 
 void Simulation::stageDivergence(JobSystem& jobs, float dt) {
-    const auto t0 = Clock::now();
-    MN_TRACE_ZONE(trace_, "sph.divergence");
     ForceContext ctx = context(jobs, dt);
     const ParticleView P = ctx.particles;
     jobs.parallelFor("sph.predictVelocity", P.count, 16384, [&](IndexRange r, unsigned) {
         for (std::size_t i = r.begin; i < r.end; ++i) P.velocity[i] += P.acceleration[i] * dt;
     });
     solver_->divergenceSolve(ctx);
-    times_.divergence += msSince(t0);
 }
 
 void Simulation::stagePressure(JobSystem& jobs, float dt) {
-    const auto t0 = Clock::now();
-    MN_TRACE_ZONE(trace_, "sph.pressure");
     ForceContext ctx = context(jobs, dt);
     solver_->pressureSolve(ctx);
-    times_.pressure += msSince(t0);
 }
 
 void Simulation::stageIntegrate(JobSystem& jobs, float dt) {
-    const auto t0 = Clock::now();
-    MN_TRACE_ZONE(trace_, "sph.integrate");
     container_.update(jobs, time_ + dt);
     const ParticleView P = view();
     const RigidTransform& T = container_.transform();
@@ -490,8 +556,6 @@ void Simulation::stageIntegrate(JobSystem& jobs, float dt) {
     diag_.solverIterationsTotal += std::uint64_t(std::max(diag_.solverIterations, 0));
     diag_.divergenceIterationsTotal += std::uint64_t(std::max(diag_.divergenceIterations, 0));
     diag_.solverDensityError = solver_->stats().densityError;
-    times_.integrate += msSince(t0);
-    ++times_.steps;
 }
 
 }  // namespace mn::sph

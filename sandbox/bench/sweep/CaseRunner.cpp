@@ -200,12 +200,11 @@ CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep) {
             while (frameEnd - sim.time() > 1e-9 && classifier.stable()) {
                 const Clock::time_point s0 = Clock::now();
                 const std::size_t n = sim.particleCount();
-                // TwoPhase::stepAdaptive with the factor: nextTimeStep, step, afterStep.
+                // TwoPhase::stepAdaptive with the factor: nextTimeStep, then step (with twophase.afterStep).
                 const double remaining = frameEnd - sim.time();
                 const double f = spec.fixedStep > 0 ? 1.0 : spec.dtFactor;
                 const float dt = std::min(float(f * sim.nextTimeStep(*jobs, float(remaining / f))), float(remaining));
                 sim.step(*jobs, dt);
-                twoPhase.afterStep(*jobs, dt);
                 stepSeconds += secondsSince(s0);
                 particleSteps += double(n);
                 const Clock::time_point o0 = Clock::now();

@@ -61,15 +61,9 @@ std::unique_ptr<Run> load(const std::string& path, JobSystem& jobs, bool withAir
 
 // Mean ms per step over `steps` steps of fixed dt (after a short warm-up).
 double msPerStep(Run& run, JobSystem& jobs, int steps, float dt) {
-    for (int k = 0; k < 3; ++k) {
-        run.sim->step(jobs, dt);
-        run.tp->afterStep(jobs, dt);
-    }
+    for (int k = 0; k < 3; ++k) run.sim->step(jobs, dt);  // with twophase.afterStep
     const auto t0 = Clock::now();
-    for (int k = 0; k < steps; ++k) {
-        run.sim->step(jobs, dt);
-        run.tp->afterStep(jobs, dt);
-    }
+    for (int k = 0; k < steps; ++k) run.sim->step(jobs, dt);
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / steps;
 }
 
@@ -168,7 +162,6 @@ int main(int argc, char** argv) {
                         const float step = sim.nextTimeStep(*jobs, float(remaining));
                         const std::string limit = sim.diagnostics().dtLimit;
                         sim.step(*jobs, step);
-                        tp.afterStep(*jobs, step);
                         if (log.is_open() && sim.stepCount() == dumpStep) {
                             std::ofstream dump(stepLog + ".particles.csv");
                             dump << "row,phase,x,y,z,vx,vy,vz,density,pressure,colour,trapped\n";

@@ -9,6 +9,9 @@
 // earlier to a later system, so declaration order is a valid serial order and
 // the graph can have no cycle.
 //
+// Declared access is checked while the graph runs (Access.h): a system that
+// touches a column it did not declare throws AccessError naming it.
+//
 // build() checks the declarations once (unknown resource, duplicate system
 // name, a resource named twice by one system, a system that declares nothing)
 // and throws JobGraphError naming the systems involved. run() (through a
@@ -36,6 +39,11 @@ struct SystemDesc {
     std::function<void(SystemContext&)> run;
 };
 
+// Adds reads and writes to a declaration (a resource both read and written ends in
+// writes only; names already there are not repeated).
+void extendAccess(SystemDesc& system, const std::vector<std::string>& reads,
+                  const std::vector<std::string>& writes);
+
 class JobGraph {
 public:
     struct Edge {
@@ -49,6 +57,10 @@ public:
     bool hasResource(const std::string& name) const;
 
     void add(SystemDesc system);
+    // Adds to a system's declared access before build(), for code another module plugs
+    // into it (e.g. forces run by sph.forces); throws for an unknown system.
+    void extend(const std::string& system, const std::vector<std::string>& reads,
+                const std::vector<std::string>& writes);
     // Derives the edges; throws JobGraphError on bad declarations.
     void build();
     bool built() const { return built_; }

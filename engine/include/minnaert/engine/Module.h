@@ -41,6 +41,11 @@ public:
     void addSystem(Phase phase, SystemDesc system) {
         (phase == Phase::Step ? step_ : frame_).add(std::move(system));
     }
+    // Adds to another module's system's declared access (JobGraph::extend).
+    void extendSystem(Phase phase, const std::string& name, const std::vector<std::string>& reads,
+                      const std::vector<std::string>& writes) {
+        (phase == Phase::Step ? step_ : frame_).extend(name, reads, writes);
+    }
 
 private:
     World& world_;

@@ -12,8 +12,10 @@
 //
 // Column access is by typed handle (Column<T>, resolved once by name), so the
 // hot loops index a plain pointer. Thread safety: structural changes (add,
-// remove, permute, addColumn) only between systems; column data may be written
-// by parallel systems that declared the column in their writes.
+// remove, permute, addColumn) only between systems or by a system that writes
+// the table; column data may be written by parallel systems that declared the
+// column in their writes. Both are checked against the running system's
+// declarations when access checking is on (Access.h).
 #include <cstdint>
 #include <cstring>
 #include <memory>
@@ -24,6 +26,8 @@
 #include <typeinfo>
 #include <unordered_map>
 #include <vector>
+
+#include "minnaert/engine/Access.h"
 
 namespace mn {
 
@@ -67,8 +71,10 @@ public:
                                    "' already registered with another type");
             return Column<T>{this, it->second};
         }
+        if (access::checking()) access::checkStructure(name_, "new column");
         auto c = std::make_unique<ColumnData>();
         c->name = name;
+        c->resource = name_ + "." + name;
         c->type = &typeid(T);
         c->elemSize = sizeof(T);
         c->bytes.resize(rows_ * sizeof(T), std::byte{0});
@@ -105,12 +111,20 @@ public:
     Entity entityAt(std::size_t row) const { return rowToEntity_[row]; }
 
     // Untyped access (for writers such as snapshots).
-    void* columnData(std::uint32_t slot) { return columns_[slot]->bytes.data(); }
+    void* columnData(std::uint32_t slot) {
+        if (access::checking()) checkAccess(slot);
+        return columns_[slot]->bytes.data();
+    }
+    // The job-graph resource of a column: "<table>.<column>".
+    const std::string& columnResource(std::uint32_t slot) const { return columns_[slot]->resource; }
+    // Throws AccessError unless the running system may touch the column (Access.h).
+    void checkAccess(std::uint32_t slot) const { access::checkColumn(name_, columns_[slot]->resource); }
     std::size_t columnElemSize(std::uint32_t slot) const { return columns_[slot]->elemSize; }
 
 private:
     struct ColumnData {
         std::string name;
+        std::string resource;  // "<table>.<column>"
         const std::type_info* type = nullptr;
         std::size_t elemSize = 0;
         std::vector<std::byte> bytes;
@@ -131,6 +145,8 @@ private:
 
 template <class T>
 T* Column<T>::data() const {
+    if (access::checking()) [[unlikely]]
+        table->checkAccess(slot);
     return reinterpret_cast<T*>(table->columns_[slot]->bytes.data());
 }
 template <class T>

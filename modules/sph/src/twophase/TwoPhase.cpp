@@ -1,5 +1,7 @@
 #include "minnaert/sph/twophase/TwoPhase.h"
 
+#include "minnaert/engine/Module.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -41,7 +43,34 @@ void configurePhases(AirConfig& air, SceneConfig& sph) {
 }
 
 TwoPhase::TwoPhase(Simulation& sim, const AirConfig& config)
-    : sim_(sim), config_(config), coupling_(config_), lifecycle_(config_) {}
+    : sim_(sim), config_(config), coupling_(config_), lifecycle_(config_) {
+    sim_.addStepSystem(stepSystem());
+    const auto [reads, writes] = forceAccess();
+    sim_.extendStepSystem("sph.forces", reads, writes);
+}
+
+const std::vector<std::string>& TwoPhase::resources() {
+    static const std::vector<std::string> r = {
+        "particles.twophase.colour",        "particles.twophase.colourNormal",  "particles.twophase.colourLaplacian",
+        "particles.twophase.startPosition", "particles.twophase.startVelocity", "twophase.diagnostics",
+        "air.handovers"};
+    return r;
+}
+
+SystemDesc TwoPhase::stepSystem() {
+    TwoPhase* tp = this;
+    // Moves, adds and removes air rows, hands voids over to the bubbles.
+    return {"twophase.afterStep", {}, {"particles", "twophase.diagnostics", "air.handovers"},
+            [tp](SystemContext& c) { tp->afterStep(c.jobs, float(c.dt)); }};
+}
+
+std::pair<std::vector<std::string>, std::vector<std::string>> TwoPhase::forceAccess() const {
+    if (!config_.enabled) return {};
+    // The colour field with surface tension (3.14-3.18) and buoyancy (3.21); the drag and
+    // thesis couplings' record of the step's start (AirStepStart).
+    return {{}, {"particles.twophase.colour", "particles.twophase.colourNormal", "particles.twophase.colourLaplacian",
+                 "particles.twophase.startPosition", "particles.twophase.startVelocity"}};
+}
 
 void TwoPhase::initialize(JobSystem& jobs) {
     if (initialized_) return;
@@ -88,25 +117,12 @@ void TwoPhase::afterStep(JobSystem& jobs, float dt) {
 
 float TwoPhase::stepAdaptive(JobSystem& jobs, float maxDt) {
     if (!initialized_) initialize(jobs);
-    const float dt = sim_.nextTimeStep(jobs, maxDt);
-    sim_.step(jobs, dt);
-    afterStep(jobs, dt);
-    return dt;
+    return sim_.stepAdaptive(jobs, maxDt);
 }
 
 int TwoPhase::advance(JobSystem& jobs, double duration) {
     if (!initialized_) initialize(jobs);
-    const double end = sim_.time() + duration;
-    int n = 0;
-    while (end - sim_.time() > 1e-9) {
-        const double remaining = end - sim_.time();
-        const float dt = sim_.nextTimeStep(jobs, float(remaining));  // no sliver at the end
-        sim_.step(jobs, dt);
-        afterStep(jobs, dt);
-        if (++n > sim_.config().timeStep.maxSubsteps)
-            throw SimulationError("twophase: more than maxSubsteps substeps for one advance");
-    }
-    return n;
+    return sim_.advance(jobs, duration);
 }
 
 void TwoPhase::airMotion(JobSystem&) {

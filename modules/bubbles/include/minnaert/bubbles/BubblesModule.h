@@ -1,11 +1,11 @@
 #pragma once
 // The bubbles pipeline as an engine module. registerWith adds a world resource
 // "bubbles.pipeline" (a BubblePipeline) and these Phase::Frame systems:
-//   bubbles.cluster  reads particles, particles.position, particles.velocity
-//                    (+ particles.pressure with the pressure criterion); writes bubbles.set
-//   bubbles.track    reads bubbles.set (ids written into it);  writes bubbles.set, bubbles.events
-//   bubbles.subgrid  reads bubbles.set, particles.position, particles.velocity;
-//                    writes bubbles.subgrid, bubbles.events
+//   bubbles.cluster  reads particles, particles.{position,velocity,phase,pressure,air.volume};
+//                    writes bubbles.set
+//   bubbles.track    writes bubbles.set (ids written into it), bubbles.events
+//   bubbles.subgrid  reads bubbles.set, particles, particles.{position,velocity};
+//                    writes bubbles.subgrid, bubbles.events, air.handovers (drains it)
 //   bubbles.emit     reads bubbles.subgrid; writes bubbles.events, bubbles.ring
 // Particles come from the "particles" table of the sph module (columns
 // "position", "velocity", "phase" uint8 0 liquid / 1 air, "pressure"); stable

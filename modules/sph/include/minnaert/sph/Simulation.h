@@ -1,8 +1,8 @@
 #pragma once
 // The SPH simulation without the Engine: owns (or uses) the "particles" table of
 // a World and steps it with a JobSystem& passed to every call (the host owns
-// the threads). Tests and other modules drive it directly; SphModule wraps the
-// same stages as engine systems.
+// the threads). Tests and other modules drive it directly; SphModule registers
+// the same step systems in an Engine.
 //
 //   mn::SerialJobSystem jobs;
 //   auto config = mn::sph::readSphConfig(scene);
@@ -11,15 +11,22 @@
 //   sim.advance(jobs, 1.0 / 60);               // adaptive substeps to the frame end
 //   const auto& d = sim.diagnostics();
 //
-// One step (step(jobs, dt)) runs the stages in this order; each is public so the
-// engine's systems can run them one by one:
-//   emit -> grid -> density -> forces -> divergence -> pressure -> integrate
+// One step is a list of job-graph systems (stepSystems()), in this order:
+//   sph.emit -> sph.grid -> sph.density -> sph.forces -> sph.divergence -> sph.pressure
+//   -> sph.integrate, then the systems other code added (addStepSystem, e.g.
+//   twophase.afterStep).
+// Under an Engine, SphModule registers them in the engine's step graph; without
+// one, step() runs them through a JobGraph of its own. Either way JobGraph::runNode
+// is the one driver: each system is timed (StepTimings) and traced once, and its
+// declared access is checked (minnaert/engine/Access.h).
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "minnaert/engine/JobGraph.h"
 #include "minnaert/engine/JobSystem.h"
+#include "minnaert/engine/StepTimings.h"
 #include "minnaert/engine/Storage.h"
 #include "minnaert/engine/Trace.h"
 #include "minnaert/sph/Container.h"
@@ -64,16 +71,32 @@ public:
     // one step but less than two, half of it, so that no sliver of a step is left.
     // Needs a current neighbour grid; computes one if stale.
     float nextTimeStep(JobSystem& jobs, float maxDt);
-    // One step of exactly dt [s] (dt > 0, finite). Throws SimulationError on
-    // non-finite state, naming step and particle. A step shorter than timeStep.min
-    // only moves the particles with their velocities (no forces, no pressure solve).
+    // One step of exactly dt [s] (dt > 0, finite): runs stepSystems() and the added
+    // systems. Throws SimulationError on non-finite state, naming step and particle. A
+    // step shorter than timeStep.min only moves the particles with their velocities (no
+    // forces, no pressure solve), under an Engine too.
     void step(JobSystem& jobs, float dt);
     // nextTimeStep then step; returns dt.
     float stepAdaptive(JobSystem& jobs, float maxDt);
     // Substeps until `duration` [s] has passed (the last one shortened); returns the count.
     int advance(JobSystem& jobs, double duration);
 
-    // ---- stages of one step (what step() runs, in order) ----
+    // ---- the step as job-graph systems ----
+    // The stages as systems with their declared reads and writes (dt from the context).
+    std::vector<SystemDesc> stepSystems();
+    // The resources the stages name (columns of "particles" and the module's own).
+    static const std::vector<std::string>& stepResources();
+    // Adds a system that step() runs after the stages (under an Engine its module
+    // registers it there). Before the first step.
+    void addStepSystem(SystemDesc system);
+    // Adds to a stage's declared access, for code plugged into it (forces in sph.forces).
+    void extendStepSystem(const std::string& name, const std::vector<std::string>& reads,
+                          const std::vector<std::string>& writes);
+    // True when a step of dt only coasts (dt < timeStep.min): the stages before
+    // sph.integrate do nothing.
+    bool coasts(float dt) const { return dt < config_.timeStep.minStep; }
+
+    // ---- stages of one step (what the systems run, in order) ----
     void stageEmit(JobSystem& jobs);          // drops due at time(); reorder by cell when due
     void stageGrid(JobSystem& jobs);          // container pose, grid, neighbour lists
     void stageDensity(JobSystem& jobs);       // density (fluid + boundary), solver.prepare
@@ -104,8 +127,11 @@ public:
     const NeighbourLists& boundaryNeighbours() const { return boundaryNb_; }
     PressureSolver& solver() { return *solver_; }
     const Diagnostics& diagnostics() const { return diag_; }
-    const StageTimes& stageTimes() const { return times_; }
-    void resetStageTimes() { times_ = {}; }
+    // Milliseconds per system of the steps step() ran (not those an Engine ran: see
+    // Engine::timings()); stageTimes() sums the SPH stages' share.
+    const StepTimings& timings() const { return timings_; }
+    StageTimes stageTimes() const;
+    void resetStageTimes() { timings_.reset(); }
     double time() const { return time_; }
     std::uint64_t stepCount() const { return steps_; }
     void setTrace(Trace* trace) { trace_ = trace; }
@@ -132,7 +158,11 @@ private:
     std::vector<std::pair<std::string, std::function<float(const ForceContext&)>>> extraLimits_;
     std::vector<bool> dropDone_;
     Diagnostics diag_{};
-    StageTimes times_{};
+    // The step's systems: stages with extensions, then added systems; the graph that
+    // step() runs is built from them on first use.
+    std::vector<SystemDesc> systems_;
+    std::unique_ptr<JobGraph> graph_;
+    StepTimings timings_;
     bool gridFresh_ = false;  // grid_ already built on the current positions (by a reorder)
     Trace* trace_ = nullptr;
     double time_ = 0;

@@ -1,13 +1,8 @@
 #pragma once
 // The SPH simulation as an engine module. registerWith adds the "particles"
-// table (through Simulation) and these Phase::Step systems, in order:
-//   sph.emit       writes particles                (drops, spatial reorder: structural)
-//   sph.grid       reads particles, particles.position; writes sph.grid, sph.container
-//   sph.density    reads sph.grid, sph.container, particles.position; writes particles.density
-//   sph.divergence reads sph.grid, particles.density; writes particles.velocity
-//   sph.forces     reads sph.grid, particles.{position,velocity,density}; writes particles.acceleration
-//   sph.pressure   reads sph.grid, particles.acceleration; writes particles.{velocity,pressure}
-//   sph.integrate  writes particles.position, particles.velocity, sph.container, sph.diagnostics
+// table (through Simulation) and Simulation::stepSystems() as Phase::Step systems
+// (sph.emit, sph.grid, sph.density, sph.forces, sph.divergence, sph.pressure,
+// sph.integrate; their declared access is in docs/ARCHITECTURE.md's graph).
 // Each system runs one stage of Simulation with ctx.dt. The step length is the
 // host's: ask nextTimeStep() before Engine::step (the adaptive step), e.g.
 //   while (t < frameEnd) engine.step(sph.nextTimeStep(engine.jobs(), frameEnd - t));

@@ -12,11 +12,13 @@
 //   mn::sph::Simulation sim(sph);
 //   mn::sph::twophase::TwoPhase twoPhase(sim, air);
 //   twoPhase.initialize(jobs);                          // sim.initialize + seeding + forces
-//   twoPhase.advance(jobs, 1.0 / 60);                   // adaptive substeps: sim.step + afterStep
+//   twoPhase.advance(jobs, 1.0 / 60);                   // adaptive substeps of sim.step
 //
-// With the engine, TwoPhaseModule adds a system "twophase.afterStep" after
-// sph.integrate. A scene without "air" (or enabled false) runs liquid only:
-// nothing is added.
+// The air's update after each step is the system "twophase.afterStep"
+// (stepSystem()): the constructor adds it to the Simulation's own step, so
+// sim.step() runs it after sph.integrate; with the engine, TwoPhaseModule
+// registers the same system. A scene without "air" (or enabled false) runs
+// liquid only: the system does nothing.
 #include <memory>
 
 #include "minnaert/engine/JobSystem.h"
@@ -37,7 +39,11 @@ void configurePhases(AirConfig& air, SceneConfig& sph);
 
 class TwoPhase {
 public:
+    // Adds stepSystem() to sim's step and forceAccess() to its sph.forces: the
+    // TwoPhase must live as long as sim is stepped.
     TwoPhase(Simulation& sim, const AirConfig& config);
+    TwoPhase(const TwoPhase&) = delete;
+    TwoPhase& operator=(const TwoPhase&) = delete;
     bool enabled() const { return config_.enabled; }
 
     // sim.initialize, then: matched air stiffness (k_air rho0_air = k_liq rho0_liq)
@@ -45,11 +51,15 @@ public:
     // buoyancy, step-start record) and the air time-step limit. Once.
     void initialize(JobSystem& jobs);
 
-    // After every Simulation::step(dt): air coupling, trapped/escape/entrainment,
-    // diagnostics. Between steps (it adds and removes rows).
-    void afterStep(JobSystem& jobs, float dt);
+    // The system "twophase.afterStep", run after sph.integrate: air coupling,
+    // trapped/escape/entrainment, diagnostics (it adds and removes rows).
+    SystemDesc stepSystem();
+    // The columns the two-phase forces touch inside sph.forces: {reads, writes}.
+    std::pair<std::vector<std::string>, std::vector<std::string>> forceAccess() const;
+    // The resources stepSystem() and forceAccess() name beyond the SPH module's.
+    static const std::vector<std::string>& resources();
 
-    // sim.nextTimeStep + sim.step + afterStep; returns dt.
+    // sim.nextTimeStep + sim.step (which runs twophase.afterStep); returns dt.
     float stepAdaptive(JobSystem& jobs, float maxDt);
     // Substeps until `duration` [s] has passed; returns the count.
     int advance(JobSystem& jobs, double duration);
@@ -62,6 +72,7 @@ public:
     void updateCounts();
 
 private:
+    void afterStep(JobSystem& jobs, float dt);  // what twophase.afterStep runs
     void airMotion(JobSystem& jobs);  // projection model: the air's speed diagnostics
     Simulation& sim_;
     AirConfig config_;

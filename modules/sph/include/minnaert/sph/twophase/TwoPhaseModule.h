@@ -1,9 +1,8 @@
 #pragma once
 // The two-phase code as an engine module. Add it AFTER the SphModule; it finds
-// the world resource "sph.simulation" and adds one Phase::Step system:
-//   twophase.afterStep   writes particles, particles.position, particles.velocity,
-//                        twophase.diagnostics
-//   (depends on: sph.integrate - it moves the air after the step and adds/removes air rows)
+// the world resource "sph.simulation" and registers TwoPhase::stepSystem()
+// ("twophase.afterStep", after sph.integrate: it moves the air and adds and
+// removes air rows) and the two-phase forces' columns in sph.forces.
 // Call initialize(jobs) once before the first Engine::step (seeding, forces);
 // otherwise the first afterStep does it (the first step then runs without them).
 // The TwoPhase object is also the world resource "twophase" (diagnostics for the UI).
