@@ -102,7 +102,7 @@ TEST_CASE("access: an undeclared column inside a parallelFor chunk fails") {
     CHECK(failure(s).find("system 'test.system' touched column 't.b'") != std::string::npos);
 }
 
-TEST_CASE("access: a column needs its table declared; writing the table covers every column") {
+TEST_CASE("access: a column needs its table declared and writing the table covers every column") {
     OneSystem noTable(1, {"t.b"}, {}, touchB);
     CHECK(failure(noTable).find("its table 't'") != std::string::npos);
     OneSystem owner(1, {}, {"t"}, touchB);
