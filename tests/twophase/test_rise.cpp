@@ -46,8 +46,7 @@ TEST_CASE("a resolved bubble rises within 20 % of the spherical-cap terminal spe
     for (int f = 1; f <= 120 && !crossed; ++f) {  // frames of 1/60 s, as the app steps
         while (f / 60.0 - scene.sim->time() > 1e-9 && !crossed) {
             const float dt = scene.sim->nextTimeStep(jobs, float(f / 60.0 - scene.sim->time()));
-            scene.sim->step(jobs, dt);
-            scene.twoPhase->afterStep(jobs, dt);
+            scene.sim->step(jobs, dt);  // with twophase.afterStep
             REQUIRE(scene.sim->diagnostics().lost == 0);
             REQUIRE(scene.diag().airCount > n0 / 2);  // the bubble holds together
             const double t = scene.sim->time(), y = scene.airCentroid().y;

@@ -219,12 +219,11 @@ CaseResult runCase(const CaseSpec& spec, const StepObserver& onStep, const std::
             while (frameEnd - sim.time() > 1e-9 && classifier.stable() && !finished) {
                 const Clock::time_point s0 = Clock::now();
                 const std::size_t n = sim.particleCount();
-                // TwoPhase::stepAdaptive with the factor: nextTimeStep, step, afterStep.
+                // TwoPhase::stepAdaptive with the factor: nextTimeStep, then step (with twophase.afterStep).
                 const double remaining = frameEnd - sim.time();
                 const double f = spec.fixedStep > 0 ? 1.0 : spec.dtFactor;
                 const float dt = std::min(float(f * sim.nextTimeStep(*jobs, float(remaining / f))), float(remaining));
                 sim.step(*jobs, dt);
-                twoPhase.afterStep(*jobs, dt);
                 stepSeconds += secondsSince(s0);
                 const sph::twophase::TwoPhaseDiagnostics& air2 = twoPhase.diagnostics();
                 R.maxVoids = std::max(R.maxVoids, air2.voids);

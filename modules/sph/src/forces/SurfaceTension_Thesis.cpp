@@ -7,6 +7,13 @@
 
 namespace mn::sph::twophase {
 
+void SurfaceTension_Thesis::declare(Table& table, std::vector<std::string>& writes) {
+    registerColourColumns(table);
+    for (const char* c : {"particles.twophase.colour", "particles.twophase.colourNormal",
+                          "particles.twophase.colourLaplacian"})
+        writes.push_back(c);
+}
+
 void SurfaceTension_Thesis::apply(ForceContext& ctx) {
     MN_TRACE_ZONE(ctx.trace, "twophase.surfaceTension");
     // No air particle, no water-air interface inside the liquid: at these spacings the free

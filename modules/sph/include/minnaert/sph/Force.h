@@ -58,6 +58,11 @@ public:
     virtual float maxTimeStep(const ForceContext& /*ctx*/) const {
         return std::numeric_limits<float>::infinity();
     }
+    // Before the first step: registers the columns of `table` this force keeps (a column
+    // added during the step would change the table under sph.forces) and names the
+    // resources it writes beyond the acceleration ("particles.<column>"), which the
+    // simulation adds to sph.forces' declared access.
+    virtual void declare(Table& /*table*/, std::vector<std::string>& /*writes*/) {}
 };
 
 // Parameters handed to a creator: named numbers (SI) and vectors, filled by

@@ -61,6 +61,7 @@ public:
     const char* name() const override { return "surfaceTension_thesis"; }
     void apply(ForceContext& ctx) override;
     float maxTimeStep(const ForceContext& ctx) const override;
+    void declare(Table& table, std::vector<std::string>& writes) override;  // the colour field's columns
 
     float sigma() const { return sigma_; }
     std::uint64_t lastStep() const { return lastStep_; }
