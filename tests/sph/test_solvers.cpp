@@ -381,24 +381,7 @@ TEST_CASE("non-finite state stops with a message naming the step and the particl
     CHECK_THROWS_AS(sim.step(jobs, -1.0f), SimulationError);
 }
 
-TEST_CASE("weakly compressible tank stays near rest density") {
-    Tank t;
-    t.method = "wcsph";
-    t.depth = 0.2f;
-    Simulation sim(test::sceneFromJson(tankJson(t)));
-    TbbJobSystem jobs(2);
-    sim.initialize(jobs);
-    const std::size_t n0 = sim.particleCount();
-    for (int f = 0; f < 12; ++f) sim.advance(jobs, 1.0 / 30);
-    const auto& d = sim.diagnostics();
-    MESSAGE("wcsph tank: avgErr " << d.avgDensityError << " maxErr " << d.maxDensityError << " vmax " << d.maxSpeed
-                                  << " dt " << d.dt << " (" << d.dtLimit << ")");
-    CHECK(sim.particleCount() == n0);
-    CHECK(d.avgDensityError < 0.02);  // c = 10 sqrt(2 g H): ~1 % compression expected
-    CHECK(d.lost == 0);
-}
-
-TEST_CASE("weakly compressible tank: the pressure below the surface is rho g d (the full SPH gradient)") {
+TEST_CASE("weakly compressible tank: near rest density, and the pressure below the surface is rho g d") {
     // The thesis's pressure force (3.12, Mueller et al. 2003) carries a factor 1/2 that
     // halves the pressure gradient in a full neighbourhood, so a resting column needed twice
     // rho g d; the force now has the whole gradient, the walls the mirrored pressure.
@@ -408,7 +391,14 @@ TEST_CASE("weakly compressible tank: the pressure below the surface is rho g d (
     Simulation sim(test::sceneFromJson(tankJson(t)));
     TbbJobSystem jobs(2);
     sim.initialize(jobs);
+    const std::size_t n0 = sim.particleCount();
     for (int f = 0; f < 30; ++f) sim.advance(jobs, 1.0 / 30);  // settle 1 s
+    const auto& d = sim.diagnostics();
+    MESSAGE("wcsph tank: avgErr " << d.avgDensityError << " maxErr " << d.maxDensityError << " vmax " << d.maxSpeed
+                                  << " dt " << d.dt << " (" << d.dtLimit << ")");
+    CHECK(sim.particleCount() == n0);
+    CHECK(d.avgDensityError < 0.02);  // c = 10 sqrt(2 g H): ~1 % compression expected
+    CHECK(d.lost == 0);
     const float s = t.spacing, rho0 = 998.2f, g = 9.81f;
     std::map<int, LayerStats> layers;
     for (int f = 0; f < 15; ++f) {

@@ -10,6 +10,11 @@ namespace mn::surface {
 namespace {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+// out[i] = 1 where the particle is liquid (phase 0).
+void liquidMask(const Column<std::uint8_t>& phase, std::size_t n, std::vector<std::uint8_t>& out) {
+    out.resize(n);
+    for (std::size_t i = 0; i < n; ++i) out[i] = phase[i] == 0 ? 1 : 0;
+}
 }  // namespace
 
 SurfaceModule::SurfaceModule(const Settings& settings, std::optional<DiffuseSettings> spray) : extractor_(settings) {
@@ -51,9 +56,7 @@ void SurfaceModule::extract(JobSystem& jobs, std::uint64_t steps) {
     const auto t0 = Clock::now();
     const Column<Vec3f> x = table_->column<Vec3f>("position");
     const Column<std::uint8_t> phase = table_->column<std::uint8_t>("phase");
-    const std::size_t n = table_->size();
-    meshLiquid_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) meshLiquid_[i] = phase[i] == 0 ? 1 : 0;
+    liquidMask(phase, table_->size(), meshLiquid_);
     Particles p;
     p.positions = x.span();
     p.liquid = meshLiquid_;
@@ -70,9 +73,7 @@ void SurfaceModule::stepSpray(JobSystem& jobs, float dt) {
     const Column<Vec3f> x = table_->column<Vec3f>("position");
     const Column<Vec3f> v = table_->column<Vec3f>("velocity");
     const Column<std::uint8_t> phase = table_->column<std::uint8_t>("phase");
-    const std::size_t n = table_->size();
-    sprayLiquid_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) sprayLiquid_[i] = phase[i] == 0 ? 1 : 0;
+    liquidMask(phase, table_->size(), sprayLiquid_);
     DiffuseInput in;
     in.positions = x.span();
     in.velocities = v.span();
