@@ -16,7 +16,7 @@
 //                  substeps, or dt below minStep for a whole run)
 //   Restless       a scene that should come to rest does not (only with
 //                  StabilityCriteria::settleTime > 0): after the settle time the
-//                  liquid's largest speed is above `calmSpeed` (issue 18's rest test:
+//                  liquid's largest speed is above `calmSpeed` (the two-phase rest bound:
 //                  5 cm/s), or, at finish(), its kinetic energy over the last half of
 //                  the time after settling is above the first half's and above
 //                  `calmEnergy` (it does not decay)

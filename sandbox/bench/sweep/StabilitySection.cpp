@@ -4,7 +4,7 @@
 //   rest    a pool nobody disturbs, with a ball of trapped air that rises and leaves
 //           (Scenes.h): the same checks, and "restless" when the liquid does not calm
 //           after kRestSettleTime (largest liquid speed above 5 cm/s, or its kinetic
-//           energy not decaying; issue 18's rest test)
+//           energy not decaying; the two-phase rest bound)
 #include <cstdio>
 
 #include "CaseRunner.h"
