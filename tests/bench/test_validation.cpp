@@ -122,15 +122,17 @@ TEST_CASE("validation: a resting bubble's pressure jump is Laplace's 2 sigma / R
 }
 
 TEST_CASE("validation: the oscillating drop starts in its l = 2 mode and its fit is written") {
-    // Only the set-up is asserted: the drop's period against Rayleigh's is printed, not
-    // bounded. Over the first 1.3 periods it has read within 1 % at 6 spacings, but the mode
-    // does not stay clean (its amplitude grows, its period wanders by resolution and step:
-    // docs/BENCHMARKS.md), so a bound would hold by chance.
+    // The set-up is asserted closely; the period against Rayleigh's only loosely: the mode
+    // does not stay clean (its amplitude grows, its period wanders by resolution and step,
+    // 0.85-2.1 of Rayleigh's over 5-13 spacings: docs/BENCHMARKS.md), so the bound is that
+    // scatter's, not the reference's.
     const Runs r = quickRuns();
     const double s = 0.05 / 6;
     const double p = r.error("drop", "period_error", "dfsph", s, 1);
     MESSAGE("oscillating drop, 6 spacings in R: period error " << p << ", decay error "
                                                               << r.error("drop", "decay_error", "dfsph", s, 1));
+    CHECK(std::isfinite(p));
+    CHECK(std::abs(p) < 1.5);  // the period within 2.5 x Rayleigh's
     const Runs t{parseCsv(quickTables().drop.toString())};
     REQUIRE(t.data.rows.size() == 1);
     CHECK(t.data.rows[0][t.col("verdict")] == "stable");
