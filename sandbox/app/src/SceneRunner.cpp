@@ -244,10 +244,6 @@ void SceneRunner::afterFrame() {
     totalEvents_ += frameEvents_.size();
 }
 
-std::span<const bubbles::BubbleEvent> SceneRunner::bubbleFrameEvents() const {
-    return bubbles_ ? bubbles_->frameEvents() : std::span<const bubbles::BubbleEvent>{};
-}
-
 void SceneRunner::snapshot(ParticleSnapshot& out) const {
     out.clear();
 #if MN_HAVE_SPH

@@ -93,8 +93,6 @@ public:
     void snapshot(ParticleSnapshot& out) const;
     // Bubble events of the last frame.
     const std::vector<BubbleEventRow>& frameEvents() const { return frameEvents_; }
-    // The same, typed (what the audio pipeline takes).
-    std::span<const bubbles::BubbleEvent> bubbleFrameEvents() const;
     std::uint64_t totalEvents() const { return totalEvents_; }
     nlohmann::json statsJson() const;
     // Energy, speeds and density error against the plausible range (headless runs).
