@@ -51,7 +51,7 @@ void AirVoids::build(JobSystem& jobs, const Container& container, std::span<cons
     for (const int pass : {0, 1}) {
         const std::uint8_t mark = pass == 0 ? 1 : 3;
         const float r2 = pass == 0 ? spacing * spacing : kAirReach * kAirReach * spacing * spacing;
-        jobs.parallelFor("twophase.voids.mark", positions.size(), 4096, [&](IndexRange r, unsigned) {
+        jobs.parallelFor("twophase.voids.mark", positions.size(), 1024, [&](IndexRange r, unsigned) {
             for (std::size_t i = r.begin; i < r.end; ++i) {
                 if ((phase[i] == 0) != (pass == 0)) continue;
                 const Vec3f p = T.applyInverse(positions[i]);
