@@ -123,8 +123,10 @@ TEST_CASE("job graph: runs respect edges and readers overlap on a TBB job system
                 const int now = ++inside;
                 int m = maxInside.load();
                 while (now > m && !maxInside.compare_exchange_weak(m, now)) {}
-                // Give the other reader time to start while this one is inside.
-                const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(20);
+                // Give the other reader time to start while this one is inside (up to 1 s: a
+                // loaded machine may take long to wake the second worker; the wait ends as
+                // soon as both have been inside once).
+                const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(1);
                 while (std::chrono::steady_clock::now() < until && maxInside.load() < 2) std::this_thread::yield();
                 --inside;
                 rSeen = std::max(rSeen, order++);

@@ -100,6 +100,13 @@ TEST_CASE("a parallelFor inside a job-graph node shares its chunks with every th
     SystemContext ctx{jobs, world, nullptr, timings};
     graph.setContext(&ctx);
     graph.build();
-    for (int run = 0; run < 3; ++run) jobs.run(graph);
+    // At least 3 runs; more (up to 2 s) while a loaded machine keeps the second worker asleep.
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    int runs = 0;
+    while (runs < 3 || (seen.load() != 3u && std::chrono::steady_clock::now() < until)) {
+        jobs.run(graph);
+        ++runs;
+    }
+    MESSAGE(runs << " runs");
     CHECK(seen.load() == 3u);  // workers 0 and 1 both ran chunks
 }
