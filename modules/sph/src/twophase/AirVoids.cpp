@@ -7,6 +7,14 @@
 
 namespace mn::sph::twophase {
 
+namespace {
+// floor(v) as an int, without a libm call (|v| < 2^31).
+inline int floorInt(float v) {
+    const int i = int(v);
+    return float(i) > v ? i - 1 : i;
+}
+}  // namespace
+
 Vec3f AirVoids::centreLocal(std::uint32_t cell) const {
     const std::uint32_t x = cell % dims_[0], y = (cell / dims_[0]) % dims_[1], z = cell / (dims_[0] * dims_[1]);
     return origin_ + Vec3f{(float(x) + 0.5f) * cell_, (float(y) + 0.5f) * cell_, (float(z) + 0.5f) * cell_};
@@ -52,23 +60,43 @@ void AirVoids::build(JobSystem& jobs, const Container& container, std::span<cons
         const std::uint8_t mark = pass == 0 ? 1 : 3;
         const float r2 = pass == 0 ? spacing * spacing : kAirReach * kAirReach * spacing * spacing;
         jobs.parallelFor("twophase.voids.mark", positions.size(), 1024, [&](IndexRange r, unsigned) {
+            // Locals: the byte stores below may alias anything, so captured values would be
+            // read again from memory for every cell.
+            const float R2 = r2, S = spacing, I = inv;
+            const std::uint32_t D0 = d[0], D1 = d[1];
+            std::uint8_t* const K = kind;
+            const std::uint8_t M = mark;
             for (std::size_t i = r.begin; i < r.end; ++i) {
                 if ((phase[i] == 0) != (pass == 0)) continue;
                 const Vec3f p = T.applyInverse(positions[i]);
-                const int cx = int(std::floor((p.x - lo.x) * inv)), cy = int(std::floor((p.y - lo.y) * inv)),
-                          cz = int(std::floor((p.z - lo.z) * inv));
-                for (int z = cz - 1; z <= cz + 1; ++z)
-                    for (int y = cy - 1; y <= cy + 1; ++y)
-                        for (int x = cx - 1; x <= cx + 1; ++x) {
-                            if (x < 0 || y < 0 || z < 0 || x >= int(d[0]) || y >= int(d[1]) || z >= int(d[2])) continue;
-                            const std::uint32_t c = index(x, y, z);
-                            const Vec3f q = lo + Vec3f{(float(x) + 0.5f) * spacing, (float(y) + 0.5f) * spacing,
-                                                       (float(z) + 0.5f) * spacing};
-                            if (lengthSquared(q - p) >= r2) continue;
-                            std::atomic_ref<std::uint8_t> k(kind[c]);
+                const int cx = floorInt((p.x - lo.x) * I), cy = floorInt((p.y - lo.y) * I),
+                          cz = floorInt((p.z - lo.z) * I);
+                // The 3 x 3 x 3 cells around: per axis the cells inside the grid and the squared
+                // offset of their centres, |q - p|^2 summed in x, y, z order as lengthSquared does.
+                const int c0[3] = {cx, cy, cz};
+                const float pc[3] = {p.x, p.y, p.z}, lc[3] = {lo.x, lo.y, lo.z};
+                int first[3], last[3];
+                float sq[3][3];
+                for (int a = 0; a < 3; ++a) {
+                    first[a] = std::max(c0[a] - 1, 0) - (c0[a] - 1);
+                    last[a] = std::min(c0[a] + 1, int(d[a]) - 1) - (c0[a] - 1);
+                    for (int k = first[a]; k <= last[a]; ++k) {
+                        const float e = (lc[a] + (float(c0[a] - 1 + k) + 0.5f) * S) - pc[a];
+                        sq[a][k] = e * e;
+                    }
+                }
+                for (int kz = first[2]; kz <= last[2]; ++kz)
+                    for (int ky = first[1]; ky <= last[1]; ++ky) {
+                        const float yz = sq[1][ky];
+                        for (int kx = first[0]; kx <= last[0]; ++kx) {
+                            if ((sq[0][kx] + yz) + sq[2][kz] >= R2) continue;
+                            const std::uint32_t c = std::uint32_t(cx - 1 + kx) +
+                                                    D0 * (std::uint32_t(cy - 1 + ky) + D1 * std::uint32_t(cz - 1 + kz));
+                            std::atomic_ref<std::uint8_t> k(K[c]);
                             const std::uint8_t was = k.load(std::memory_order_relaxed);
-                            if (was != 2 && was != mark) k.store(mark, std::memory_order_relaxed);
+                            if (was != 2 && was != M) k.store(M, std::memory_order_relaxed);
                         }
+                    }
             }
         });
     }
