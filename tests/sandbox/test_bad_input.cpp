@@ -539,7 +539,7 @@ TEST_CASE("bad input: a plain shipped scene stays plausible and says so") {
 TEST_CASE("bad input: the trace keeps every event of a run longer than a lane, names its threads, and reports drops") {
     const std::string dir = testOutDir("trace_lanes");
     // Lanes hold 65,536 events between drains; this run records several times that on the main lane.
-    const ChildResult r = runSandbox(quickRun(kScenes + "/default.json", dir, {"-d", "0.8", "-j", "2"}), 300);
+    const ChildResult r = runSandbox(quickRun(kScenes + "/default.json", dir, {"-d", "1.2", "-j", "2"}), 300);
     INFO(r.err);
     REQUIRE(r.exitCode == 0);
     const nlohmann::json m = readJsonFile(dir + "/metrics.json");

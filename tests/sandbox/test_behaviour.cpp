@@ -94,7 +94,7 @@ TEST_CASE("rest is rest: each thesis scene and default.json, drops removed and s
                      << keAt1 << " J at 1 s, " << keEnd << " J at 3 s; surface height drift " << heightDrift
                      << " m (spacing " << scene.modules.sph.spacing << "); density error " << maxDensityError
                      << "; air created " << airCreated << "; bubble events " << runner.totalEvents());
-        // The target is 5 cm/s; measured 7.2 cm/s in the thesis pools, 2.7 cm/s in default.json
+        // The target is 5 cm/s; measured 7.2 cm/s in the thesis pools, 2.4 cm/s in default.json
         // (particle-scale bursts in a settling packing near the floor and the axis; docs/SPH.md).
         CHECK(maxSpeedLate <= 0.08f);
         CHECK(keEnd < keAt1);
