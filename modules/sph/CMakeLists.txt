@@ -22,5 +22,5 @@ if(NOT MN_SCALAR AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64" AND CMA
   set(MN_SPH_USE_AVX512 ON)
 endif()
 target_compile_definitions(minnaert_sph PRIVATE MN_SPH_AVX512=$<BOOL:${MN_SPH_USE_AVX512}>)
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/NeighbourLists.cpp
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/NeighbourLists.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/BoundaryListCache.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/NeighbourListsAvx512.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -2,7 +2,12 @@
 
 #include "SphTestUtil.h"
 #include "minnaert/engine/JobSystem.h"
+#include "minnaert/sph/NeighbourLists.h"
 #include "minnaert/sph/Simulation.h"
+
+#include <algorithm>
+#include <memory>
+#include <vector>
 
 using namespace mn;
 using namespace mn::sph;
@@ -58,4 +63,48 @@ TEST_CASE("drops are spawned at their time with their velocity") {
     CHECK(sim.particleCount() > n0 + 40);
     CHECK(sim.diagnostics().spawned == sim.particleCount() - n0);
     CHECK(sim.diagnostics().lost == 0);
+}
+
+namespace {
+// At each step's forces (the lists are the step's), a fresh search of the walls from the
+// particles' local positions, compared with the lists the simulation kept.
+struct WallListCheck final : Force {
+    std::size_t steps = 0, pairs = 0, differing = 0;
+    const char* name() const override { return "test.wallLists"; }
+    void apply(ForceContext& ctx) override {
+        const ParticleView P = ctx.particles;
+        const RigidTransform& T = ctx.container.transform();
+        std::vector<Vec3f> local(P.count);
+        for (std::size_t i = 0; i < P.count; ++i) local[i] = T.applyInverse(P.position[i]);
+        NeighbourLists fresh;
+        buildBoundaryNeighbours(ctx.jobs, ctx.container.boundaryGrid(), local, ctx.kernels.supportRadius, fresh);
+        for (std::size_t i = 0; i < P.count; ++i) {
+            const auto a = ctx.boundaryNeighbours.of(i), b = fresh.of(i);
+            differing += !std::equal(a.begin(), a.end(), b.begin(), b.end());
+            pairs += b.size();
+        }
+        ++steps;
+    }
+};
+}  // namespace
+
+TEST_CASE("the walls' lists kept between steps are a fresh search's, entry for entry, in a shaken tank hit by a drop") {
+    SceneConfig c = test::sceneFromJson(R"({
+      "spacing": 0.02,
+      "container": {"shape": "box", "size": [0.4, 0.4, 0.3],
+                    "motion": {"translation": [0.03, 0, 0], "frequency": 3, "rotationAmplitude": 0.1}},
+      "fluid": [{"shape": "box", "min": [-0.2, 0, -0.15], "max": [0.2, 0.12, 0.15]}],
+      "drops": [{"center": [0.05, 0.3, 0], "radius": 0.05, "velocity": [0, -2, 0], "time": 0.01}]
+    })");
+    Simulation sim(c);
+    auto check = std::make_unique<WallListCheck>();
+    WallListCheck* w = check.get();
+    sim.addForce(std::move(check));
+    TbbJobSystem jobs(2);
+    while (sim.time() < 0.3) sim.stepAdaptive(jobs, 0.01f);
+    MESSAGE(w->steps << " steps, " << w->pairs << " fluid-wall pairs, " << w->differing << " lists differing");
+    CHECK(w->steps >= 40);
+    CHECK(w->pairs > 1000 * w->steps);  // the walls are listed (the test means something)
+    CHECK(w->differing == 0);
+    CHECK(sim.diagnostics().spawned > 0);
 }

@@ -41,6 +41,8 @@
 
 namespace mn::sph {
 
+class BoundaryListCache;
+
 // Volume of one particle of a cubic lattice of `spacing` so that the lattice at
 // rest has density rho0 exactly: V0 = 1 / sum_lattice W(|n| spacing).
 float latticeVolume(const Kernels& kernels, float spacing);
@@ -157,6 +159,8 @@ private:
     NeighbourGrid grid_;
     NeighbourLists fluidNb_, boundaryNb_;
     std::vector<Vec3f> localScratch_;
+    std::vector<Entity> rowScratch_;
+    std::unique_ptr<BoundaryListCache> boundaryCache_;  // the walls' lists between steps
     std::unique_ptr<PressureSolver> solver_;
     std::vector<std::unique_ptr<Force>> forces_;
     std::vector<std::pair<std::string, std::function<float(const ForceContext&)>>> extraLimits_;
