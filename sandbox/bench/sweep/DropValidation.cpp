@@ -51,6 +51,8 @@ double elongation(const sph::ParticleView& P) {
     return sum > 0 ? (yy - 0.5 * (xx + zz)) / sum : NAN;
 }
 
+}  // namespace
+
 std::vector<CaseSpec> dropRuns(const SweepOptions& o) {
     std::vector<CaseSpec> runs;
     auto add = [&](double perRadius, double f) {
@@ -73,7 +75,6 @@ std::vector<CaseSpec> dropRuns(const SweepOptions& o) {
     return runs;
 }
 
-}  // namespace
 
 CsvTable dropTable() {
     return CsvTable({"solver", "spacing", "dt_factor", "particles", "radius", "radius_spacings", "period",

@@ -58,6 +58,8 @@ struct JumpAverage {
     }
 };
 
+}  // namespace
+
 std::vector<CaseSpec> laplaceRuns(const SweepOptions& o) {
     std::vector<CaseSpec> runs;
     auto add = [&](double s, double f) {
@@ -80,7 +82,6 @@ std::vector<CaseSpec> laplaceRuns(const SweepOptions& o) {
     return runs;
 }
 
-}  // namespace
 
 CsvTable laplaceTable() {
     return CsvTable({"solver", "spacing", "dt_factor", "particles", "radius", "radius_spacings", "jump", "laplace",

@@ -12,6 +12,7 @@
 
 #include "Pareto.h"
 #include "Sections.h"
+#include "ValidationCases.h"
 #include "minnaert/sph/Simulation.h"
 
 namespace mn::bench {
@@ -100,8 +101,6 @@ RiseMeasurement measureRise(const CaseSpec& spec) {
     return m;
 }
 
-namespace {
-
 // The 6 cm bubble 3 to 7 spacings across (7k to 97k particles).
 std::vector<CaseSpec> riseRuns(const SweepOptions& o) {
     std::vector<CaseSpec> runs;
@@ -128,7 +127,6 @@ std::vector<CaseSpec> riseRuns(const SweepOptions& o) {
     return runs;
 }
 
-}  // namespace
 
 void runRiseValidation(const SweepOptions& o, ValidationTables& T) {
     T.rise = CsvTable({"solver", "spacing", "dt_factor", "particles", "air_particles", "d_e", "d_e_over_spacing",

@@ -70,6 +70,44 @@ constexpr double kAnchorParticles = 59319;
 constexpr double kAnchorCost = 41.0;              // wall s per simulated s
 constexpr double kAnchorDensityError = 0.045e-2;  // average over all steps (fraction)
 
+bool wanted(const SweepOptions& o, const std::string& solver) {
+    return o.solvers.empty() || std::find(o.solvers.begin(), o.solvers.end(), solver) != o.solvers.end();
+}
+// --scenes hydrostatic,dambreak,laplace,drop,anchor,voices,rise,impact picks validation cases (empty: all).
+bool wantedCase(const SweepOptions& o, const char* name) {
+    return o.scenes.empty() || std::find(o.scenes.begin(), o.scenes.end(), name) != o.scenes.end();
+}
+
+void say(const SweepOptions& o, const std::string& s) {
+    if (o.log) o.log(s);
+}
+
+std::string describe(const CaseResult& r) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "  %-12s %-6s s=%.4g f=%.3g: %zu particles, %llu steps, %.3g + %.3g iterations a step, %.3g s wall/s sim, %s",
+                  r.spec.scene.c_str(), r.spec.solver.c_str(), r.spec.spacing, r.spec.dtFactor, r.particles,
+                  static_cast<unsigned long long>(r.steps), r.meanDivergenceIterations, r.meanSolverIterations,
+                  r.costPerSimSecond, r.reason.c_str());
+    return buf;
+}
+
+using Metric = ValidationMetric;
+
+// Least-squares slope of log(error) against log(spacing): the convergence order.
+double order(const std::vector<std::pair<double, double>>& se) {
+    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (const auto& [s, e] : se) {
+        if (!(e > 0) || !std::isfinite(e)) continue;
+        const double x = std::log(s), y = std::log(e);
+        n += 1, sx += x, sy += y, sxx += x * x, sxy += x * y;
+    }
+    const double d = n * sxx - sx * sx;
+    return n >= 3 && d > 0 ? (n * sxy - sx * sy) / d : NAN;
+}
+
+}  // namespace
+
 std::vector<CaseSpec> hydrostaticRuns(const SweepOptions& o) {
     std::vector<CaseSpec> runs;
     auto add = [&](const std::string& solver, double s, std::vector<double> factors) {
@@ -128,43 +166,15 @@ std::vector<CaseSpec> damBreakRuns(const SweepOptions& o) {
     return runs;
 }
 
-bool wanted(const SweepOptions& o, const std::string& solver) {
-    return o.solvers.empty() || std::find(o.solvers.begin(), o.solvers.end(), solver) != o.solvers.end();
+std::vector<std::pair<std::string, std::vector<CaseSpec>>> validationRunLists(const SweepOptions& o) {
+    std::vector<std::pair<std::string, std::vector<CaseSpec>>> lists;
+    const std::pair<const char*, std::vector<CaseSpec> (*)(const SweepOptions&)> cases[] = {
+        {"hydrostatic", hydrostaticRuns}, {"dambreak", damBreakRuns}, {"laplace", laplaceRuns},
+        {"drop", dropRuns},               {"rise", riseRuns}};
+    for (const auto& [name, runs] : cases)
+        if (wantedCase(o, name)) lists.emplace_back(name, runs(o));
+    return lists;
 }
-// --scenes hydrostatic,dambreak,laplace,drop,anchor,voices,rise,impact picks validation cases (empty: all).
-bool wantedCase(const SweepOptions& o, const char* name) {
-    return o.scenes.empty() || std::find(o.scenes.begin(), o.scenes.end(), name) != o.scenes.end();
-}
-
-void say(const SweepOptions& o, const std::string& s) {
-    if (o.log) o.log(s);
-}
-
-std::string describe(const CaseResult& r) {
-    char buf[256];
-    std::snprintf(buf, sizeof buf,
-                  "  %-12s %-6s s=%.4g f=%.3g: %zu particles, %llu steps, %.3g + %.3g iterations a step, %.3g s wall/s sim, %s",
-                  r.spec.scene.c_str(), r.spec.solver.c_str(), r.spec.spacing, r.spec.dtFactor, r.particles,
-                  static_cast<unsigned long long>(r.steps), r.meanDivergenceIterations, r.meanSolverIterations,
-                  r.costPerSimSecond, r.reason.c_str());
-    return buf;
-}
-
-using Metric = ValidationMetric;
-
-// Least-squares slope of log(error) against log(spacing): the convergence order.
-double order(const std::vector<std::pair<double, double>>& se) {
-    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (const auto& [s, e] : se) {
-        if (!(e > 0) || !std::isfinite(e)) continue;
-        const double x = std::log(s), y = std::log(e);
-        n += 1, sx += x, sy += y, sxx += x * x, sxy += x * y;
-    }
-    const double d = n * sxx - sx * sx;
-    return n >= 3 && d > 0 ? (n * sxy - sx * sy) / d : NAN;
-}
-
-}  // namespace
 
 ValidationTables runValidation(const SweepOptions& o) {
     ValidationTables T;

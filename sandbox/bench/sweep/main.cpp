@@ -1,7 +1,7 @@
 // bench_sweep: speed against accuracy for the Minnaert modules (docs/BENCHMARKS.md).
 //   bench_sweep [--out DIR] [--quick] [--only sweep,stability,scaling,sound,knobs,validation]
 //               [--max-particles N] [--scenes tank,dambreak,...] [--solvers dfsph,...]
-//               [--scene-dir scenes]
+//               [--scene-dir scenes] [--list]
 // Writes DIR/{sweep_runs,sweep,stability,scaling,sound_oscillator,sound_radius,knobs}.csv
 // and DIR/validation*.csv (only those of the validation cases that ran), and where and
 // how in DIR/machine.csv (DIR/machine_<cases>.csv for a run of some --scenes)
@@ -21,6 +21,7 @@
 
 #include "CaseRunner.h"
 #include "Sections.h"
+#include "ValidationCases.h"
 
 namespace {
 std::vector<std::string> splitList(const std::string& s) {
@@ -70,13 +71,27 @@ mn::bench::CsvTable keepOtherCases(const mn::bench::CsvTable& fresh, const std::
     return merged;
 }
 
+// One line with every field of a run's CaseSpec but a scene given whole (`--list`).
+std::string specLine(const mn::bench::CaseSpec& c) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "scene=%s file=%s object=%d hydrostatic=%d solver=%s spacing=%.17g dt_factor=%.17g "
+                  "fixed_step=%.17g density_ratio=%.17g duration=%.17g threads=%u air=%d bubbles=%d subgrid=%d "
+                  "surface=%d frame=%.17g wall_limit=%.17g settle=%.17g calm=%.17g",
+                  c.scene.c_str(), c.sceneFile.c_str(), int(!c.sceneObject.is_null()), int(c.hydrostatic),
+                  c.solver.c_str(), c.spacing, c.dtFactor, c.fixedStep, c.densityRatio, c.duration, c.threads,
+                  int(c.air), int(c.bubbles), int(c.subgrid), int(c.surface), c.frame, c.wallLimit, c.settleTime,
+                  c.calmSpeed);
+    return buf;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"bench_sweep: error against cost, stability map, scaling, sound accuracy, knob savings"};
     std::string out = "out/bench", csv, only = "sweep,stability,scaling,sound,knobs", scenes, solvers;
     mn::bench::SweepOptions options;
-    bool noOneThread = false;
+    bool noOneThread = false, list = false;
     std::string oneCase;
     app.add_option("--out", out, "directory for the CSV files");
     app.add_option("--csv", csv, "path of the main sweep table (default DIR/sweep.csv)");
@@ -92,6 +107,10 @@ int main(int argc, char** argv) {
     app.add_option("--case", oneCase,
                    "run one case and print its result: scene:solver:spacing:dtFactor[:threads[:duration[:densityRatio]]]"
                    " (scene: a built-in case or a scene file, e.g. scenes/validation/hydrostatic_tank.json)");
+    app.add_flag("--list", list,
+                 "with --only validation: print the runs of the cases that sweep solver x spacing x factor "
+                 "(hydrostatic, dambreak, laplace, drop, rise; --scenes, --solvers and --quick apply) "
+                 "without running them");
     CLI11_PARSE(app, argc, argv);
     if (!oneCase.empty()) {
         std::vector<std::string> f;
@@ -143,6 +162,18 @@ int main(int argc, char** argv) {
             return 2;
         }
     auto wants = [&](const char* p) { return std::find(parts.begin(), parts.end(), p) != parts.end(); };
+    if (list) {
+        if (parts != std::vector<std::string>{"validation"}) {
+            std::cerr << "bench_sweep: --list prints the validation runs: use it with --only validation\n";
+            return 2;
+        }
+        for (const auto& [name, runs] : mn::bench::validationRunLists(options))
+            for (const mn::bench::CaseSpec& c : runs)
+                if (options.solvers.empty() ||
+                    std::find(options.solvers.begin(), options.solvers.end(), c.solver) != options.solvers.end())
+                    std::cout << name << ": " << specLine(c) << "\n";
+        return 0;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     try {
         std::cout << "bench_sweep: " << (options.quick ? "quick" : "default") << " run, results in " << out << std::endl;
