@@ -54,25 +54,14 @@ double elongation(const sph::ParticleView& P) {
 }  // namespace
 
 std::vector<CaseSpec> dropRuns(const SweepOptions& o) {
-    std::vector<CaseSpec> runs;
-    auto add = [&](double perRadius, double f) {
-        CaseSpec c;
-        c.scene = "drop";
-        c.sceneFile = o.sceneDir + "/validation/oscillating_drop.json";
-        c.solver = "dfsph";
-        c.spacing = kRadius / perRadius;
-        c.dtFactor = f;
-        c.duration = o.quick ? 0.45 : 0.8;  // 1.3 and 2.3 Rayleigh periods
-        c.wallLimit = o.quick ? 60 : 400;
-        runs.push_back(c);
-    };
-    if (o.quick) {
-        add(6, 1);  // 6 spacings in the radius: 900 particles
-        return runs;
-    }
-    for (double n : {5.0, 6.0, 8.0, 10.0, 13.0}) add(n, 1);  // 500 to 9,200 particles
-    for (double f : {0.5, 2.0}) add(8, f);
-    return runs;
+    const CaseSpec base{.scene = "drop",
+                        .sceneFile = validationScene(o, "oscillating_drop.json"),
+                        .duration = o.quick ? 0.45 : 0.8,  // 1.3 and 2.3 Rayleigh periods
+                        .wallLimit = o.quick ? 60.0 : 400.0};
+    // n spacings in the radius
+    if (o.quick) return expandRuns(base, {{"dfsph", spacingsOver(kRadius, {6}), {1}}});  // 900 particles
+    return expandRuns(base, {{"dfsph", spacingsOver(kRadius, {5, 6, 8, 10, 13}), {1}},  // 500 to 9,200 particles
+                             {"dfsph", spacingsOver(kRadius, {8}), {0.5, 2.0}}});
 }
 
 
@@ -86,8 +75,7 @@ CsvTable dropSeriesTable() { return CsvTable({"solver", "spacing", "dt_factor", 
 void runDropValidation(const SweepOptions& o, std::vector<ValidationMetric>& metrics, CsvTable& table,
                        CsvTable& series) {
     for (const CaseSpec& spec : dropRuns(o)) {
-        if (!o.solvers.empty() && std::find(o.solvers.begin(), o.solvers.end(), spec.solver) == o.solvers.end())
-            continue;
+        if (!solverWanted(o, spec.solver)) continue;
         std::vector<double> ts, es;
         double R = NAN, next = 0;
         const StartHook start = [&](sph::Simulation& sim) {

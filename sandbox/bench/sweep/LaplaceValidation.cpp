@@ -61,25 +61,13 @@ struct JumpAverage {
 }  // namespace
 
 std::vector<CaseSpec> laplaceRuns(const SweepOptions& o) {
-    std::vector<CaseSpec> runs;
-    auto add = [&](double s, double f) {
-        CaseSpec c;
-        c.scene = "laplace";
-        c.sceneFile = o.sceneDir + "/validation/resting_bubble.json";
-        c.solver = "dfsph";
-        c.spacing = s;
-        c.dtFactor = f;
-        c.duration = o.quick ? 0.3 : 0.4;
-        c.wallLimit = o.quick ? 60 : 400;
-        runs.push_back(c);
-    };
-    if (o.quick) {
-        add(0.01, 1);  // R = 3.5 spacings, 3,375 particles
-        return runs;
-    }
-    for (double s : {0.0125, 0.01, 0.0075, 0.005}) add(s, 1);  // R = 2.8 to 7 spacings
-    for (double f : {0.5, 2.0}) add(0.0075, f);
-    return runs;
+    const CaseSpec base{.scene = "laplace",
+                        .sceneFile = validationScene(o, "resting_bubble.json"),
+                        .duration = o.quick ? 0.3 : 0.4,
+                        .wallLimit = o.quick ? 60.0 : 400.0};
+    if (o.quick) return expandRuns(base, {{"dfsph", {0.01}, {1}}});  // R = 3.5 spacings, 3,375 particles
+    return expandRuns(base, {{"dfsph", {0.0125, 0.01, 0.0075, 0.005}, {1}},  // R = 2.8 to 7 spacings
+                             {"dfsph", {0.0075}, {0.5, 2.0}}});
 }
 
 
@@ -90,8 +78,7 @@ CsvTable laplaceTable() {
 
 void runLaplaceValidation(const SweepOptions& o, std::vector<ValidationMetric>& metrics, CsvTable& table) {
     for (const CaseSpec& spec : laplaceRuns(o)) {
-        if (!o.solvers.empty() && std::find(o.solvers.begin(), o.solvers.end(), spec.solver) == o.solvers.end())
-            continue;
+        if (!solverWanted(o, spec.solver)) continue;
         JumpAverage avg;
         const StepObserver observe = [&](const sph::Simulation& sim) {
             if (sim.time() >= 0.5 * spec.duration) avg.add(sim);

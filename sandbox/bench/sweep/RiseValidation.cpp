@@ -103,28 +103,14 @@ RiseMeasurement measureRise(const CaseSpec& spec) {
 
 // The 6 cm bubble 3 to 7 spacings across (7k to 97k particles).
 std::vector<CaseSpec> riseRuns(const SweepOptions& o) {
-    std::vector<CaseSpec> runs;
-    auto add = [&](const std::string& solver, double s, std::vector<double> factors) {
-        for (double f : factors) {
-            CaseSpec c;
-            c.scene = "rise";
-            c.sceneFile = o.sceneDir + "/validation/rising_bubble.json";
-            c.solver = solver;
-            c.spacing = s;
-            c.dtFactor = f;
-            c.duration = 1.5;  // ends when the bubble has crossed the window
-            c.wallLimit = o.quick ? 120 : 900;
-            runs.push_back(c);
-        }
-    };
-    if (o.quick) {
-        add("dfsph", 0.0158, {1});
-        return runs;
-    }
-    for (double s : {0.02, 0.0158, 0.0126, 0.01, 0.0084}) add("dfsph", s, {1});
-    add("dfsph", 0.0126, {0.5, 2});
-    for (double s : {0.02, 0.0158}) add("wcsph", s, {1});
-    return runs;
+    const CaseSpec base{.scene = "rise",
+                        .sceneFile = validationScene(o, "rising_bubble.json"),
+                        .duration = 1.5,  // ends when the bubble has crossed the window
+                        .wallLimit = o.quick ? 120.0 : 900.0};
+    if (o.quick) return expandRuns(base, {{"dfsph", {0.0158}, {1}}});
+    return expandRuns(base, {{"dfsph", {0.02, 0.0158, 0.0126, 0.01, 0.0084}, {1}},
+                             {"dfsph", {0.0126}, {0.5, 2}},
+                             {"wcsph", {0.02, 0.0158}, {1}}});
 }
 
 
@@ -139,8 +125,7 @@ void runRiseValidation(const SweepOptions& o, ValidationTables& T) {
         "(Collins 1967)";
     std::vector<RiseMeasurement> done;
     for (const CaseSpec& spec : riseRuns(o)) {
-        if (!o.solvers.empty() && std::find(o.solvers.begin(), o.solvers.end(), spec.solver) == o.solvers.end())
-            continue;
+        if (!solverWanted(o, spec.solver)) continue;
         done.push_back(measureRise(spec));
         const RiseMeasurement& m = done.back();
         const CaseResult& r = m.run;

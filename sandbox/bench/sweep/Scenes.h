@@ -35,7 +35,7 @@ namespace mn::bench {
 struct CaseSpec {
     std::string scene = "tank";   // tank | dambreak | bubble | drop | rest, or a label when sceneFile is set
     std::string sceneFile;        // a scene JSON file to run instead of the built-in case
-    nlohmann::json sceneObject;   // or a scene given whole (not null: run as a scene file is)
+    nlohmann::json sceneObject = nullptr;  // or a scene given whole (not null: run as a scene file is)
     bool hydrostatic = false;     // measure the hydrostatic pressure error (always for "tank")
     std::string solver = "dfsph"; // a name of mn::sph::pressureSolverNames()
     double spacing = 0.01;        // particle spacing [m]

@@ -18,6 +18,21 @@ struct ValidationMetric {
     double error;
 };
 
+// What varies across a validation case's runs: the solver, and the spacings and time-step
+// factors it runs at (one run each, spacing outer).
+struct RunGroup {
+    std::string solver;
+    std::vector<double> spacings, factors;
+};
+// Copies of base with each group's solver, spacing and factor set, in the order given.
+std::vector<CaseSpec> expandRuns(const CaseSpec& base, const std::vector<RunGroup>& groups);
+// length / n for each n: the spacing with n of them over a length [m].
+std::vector<double> spacingsOver(double length, const std::vector<double>& counts);
+// True when --solvers is empty or names the solver.
+bool solverWanted(const SweepOptions& o, const std::string& solver);
+// The path of a scene file of scenes/validation/ under o.sceneDir.
+std::string validationScene(const SweepOptions& o, const std::string& file);
+
 // The runs of the validation cases that sweep solver x spacing x time-step factor, as
 // runValidation runs them (before the --solvers filter): ValidationSection.cpp,
 // LaplaceValidation.cpp, DropValidation.cpp, RiseValidation.cpp.

@@ -70,9 +70,6 @@ constexpr double kAnchorParticles = 59319;
 constexpr double kAnchorCost = 41.0;              // wall s per simulated s
 constexpr double kAnchorDensityError = 0.045e-2;  // average over all steps (fraction)
 
-bool wanted(const SweepOptions& o, const std::string& solver) {
-    return o.solvers.empty() || std::find(o.solvers.begin(), o.solvers.end(), solver) != o.solvers.end();
-}
 // --scenes hydrostatic,dambreak,laplace,drop,anchor,voices,rise,impact picks validation cases (empty: all).
 bool wantedCase(const SweepOptions& o, const char* name) {
     return o.scenes.empty() || std::find(o.scenes.begin(), o.scenes.end(), name) != o.scenes.end();
@@ -108,62 +105,63 @@ double order(const std::vector<std::pair<double, double>>& se) {
 
 }  // namespace
 
-std::vector<CaseSpec> hydrostaticRuns(const SweepOptions& o) {
+std::vector<CaseSpec> expandRuns(const CaseSpec& base, const std::vector<RunGroup>& groups) {
     std::vector<CaseSpec> runs;
-    auto add = [&](const std::string& solver, double s, std::vector<double> factors) {
-        for (double f : factors) {
-            CaseSpec c;
-            c.scene = "hydrostatic";
-            c.sceneFile = o.sceneDir + "/validation/hydrostatic_tank.json";
-            c.hydrostatic = true;
-            c.solver = solver;
-            c.spacing = s;
-            c.dtFactor = f;
-            c.duration = o.quick ? 0.2 : 0.4;
-            c.wallLimit = o.quick ? 60 : 400;
-            runs.push_back(c);
-        }
-    };
-    if (o.quick) {
-        for (const char* solver : {"dfsph", "wcsph"})
-            for (double s : {0.02, 0.0125}) add(solver, s, {1, 2});
-        return runs;
-    }
+    for (const RunGroup& g : groups)
+        for (double s : g.spacings)
+            for (double f : g.factors) {
+                CaseSpec c = base;
+                c.solver = g.solver;
+                c.spacing = s;
+                c.dtFactor = f;
+                runs.push_back(std::move(c));
+            }
+    return runs;
+}
+
+std::vector<double> spacingsOver(double length, const std::vector<double>& counts) {
+    std::vector<double> s;
+    for (double n : counts) s.push_back(length / n);
+    return s;
+}
+
+bool solverWanted(const SweepOptions& o, const std::string& solver) {
+    return o.solvers.empty() || std::find(o.solvers.begin(), o.solvers.end(), solver) != o.solvers.end();
+}
+
+std::string validationScene(const SweepOptions& o, const std::string& file) {
+    return o.sceneDir + "/validation/" + file;
+}
+
+std::vector<CaseSpec> hydrostaticRuns(const SweepOptions& o) {
+    const CaseSpec base{.scene = "hydrostatic",
+                        .sceneFile = validationScene(o, "hydrostatic_tank.json"),
+                        .hydrostatic = true,
+                        .duration = o.quick ? 0.2 : 0.4,
+                        .wallLimit = o.quick ? 60.0 : 400.0};
+    if (o.quick) return expandRuns(base, {{"dfsph", {0.02, 0.0125}, {1, 2}}, {"wcsph", {0.02, 0.0125}, {1, 2}}});
     // 0.1 m deep: 5 to 30 layers (125 to 27k particles). At the default step
     // (4 ms at rest) DFSPH's tank stops settling from 5 mm down, so the finer
     // spacings run at factor 0.25, where it converges.
-    for (double s : {0.02, 0.01, 0.1 / 15, 0.005}) add("dfsph", s, {0.5, 1, 2});
-    for (double s : {0.01, 0.1 / 15, 0.005, 0.1 / 30}) add("dfsph", s, {0.25});
-    for (double s : {0.02, 0.01, 0.1 / 15, 0.005}) add("wcsph", s, {0.5, 1, 2});
-    return runs;
+    return expandRuns(base, {{"dfsph", {0.02, 0.01, 0.1 / 15, 0.005}, {0.5, 1, 2}},
+                             {"dfsph", {0.01, 0.1 / 15, 0.005, 0.1 / 30}, {0.25}},
+                             {"wcsph", {0.02, 0.01, 0.1 / 15, 0.005}, {0.5, 1, 2}}});
 }
 
 constexpr double kColumnWidth = 0.146;  // a [m], dam_break_koshizuka_oka.json
 
 std::vector<CaseSpec> damBreakRuns(const SweepOptions& o) {
-    std::vector<CaseSpec> runs;
-    auto add = [&](const std::string& solver, int n, std::vector<double> factors) {
-        for (double f : factors) {
-            CaseSpec c;
-            c.scene = "dambreak_ko";
-            c.sceneFile = o.sceneDir + "/validation/dam_break_koshizuka_oka.json";
-            c.solver = solver;
-            c.spacing = kColumnWidth / n;  // n particles across the column, n / 2 across the channel
-            c.dtFactor = f;
-            c.duration = 0.27;  // T = 3.13
-            c.wallLimit = o.quick ? 60 : 400;
-            runs.push_back(c);
-        }
-    };
-    if (o.quick) {
-        for (const char* solver : {"dfsph", "wcsph"}) add(solver, 10, {1});
-        return runs;
-    }
-    for (int n : {10, 14, 20}) add("dfsph", n, {0.5, 1, 2});
-    for (int n : {28, 46}) add("dfsph", n, {1});
-    for (int n : {10, 14, 20}) add("wcsph", n, {0.5, 1, 2});
-    add("wcsph", 28, {1});
-    return runs;
+    const CaseSpec base{.scene = "dambreak_ko",
+                        .sceneFile = validationScene(o, "dam_break_koshizuka_oka.json"),
+                        .duration = 0.27,  // T = 3.13
+                        .wallLimit = o.quick ? 60.0 : 400.0};
+    // n particles across the column, n / 2 across the channel.
+    const auto across = [](std::vector<double> n) { return spacingsOver(kColumnWidth, n); };
+    if (o.quick) return expandRuns(base, {{"dfsph", across({10}), {1}}, {"wcsph", across({10}), {1}}});
+    return expandRuns(base, {{"dfsph", across({10, 14, 20}), {0.5, 1, 2}},
+                             {"dfsph", across({28, 46}), {1}},
+                             {"wcsph", across({10, 14, 20}), {0.5, 1, 2}},
+                             {"wcsph", across({28}), {1}}});
 }
 
 std::vector<std::pair<std::string, std::vector<CaseSpec>>> validationRunLists(const SweepOptions& o) {
@@ -198,7 +196,7 @@ ValidationTables runValidation(const SweepOptions& o) {
     const char* densityRef = "incompressibility: rho = rho0";
     say(o, "validation: hydrostatic tank");
     for (const CaseSpec& spec : hydrostaticRuns(o)) {
-        if (!wanted(o, spec.solver) || !wantedCase(o, "hydrostatic")) continue;
+        if (!solverWanted(o, spec.solver) || !wantedCase(o, "hydrostatic")) continue;
         const CaseResult r = runCase(spec);
         say(o, describe(r));
         const bool ok = r.verdict == Verdict::Stable;
@@ -213,7 +211,7 @@ ValidationTables runValidation(const SweepOptions& o) {
     const double tScale = std::sqrt(2 * g / kColumnWidth);  // T = t sqrt(2 g / a)
     const Series& ko = frontExperiments()[0];
     for (const CaseSpec& spec : damBreakRuns(o)) {
-        if (!wanted(o, spec.solver) || !wantedCase(o, "dambreak")) continue;
+        if (!solverWanted(o, spec.solver) || !wantedCase(o, "dambreak")) continue;
         std::vector<std::pair<double, double>> front;  // (T, Z)
         const StepObserver observe = [&](const sph::Simulation& sim) {
             const sph::ParticleView P = sim.view();
@@ -273,7 +271,7 @@ ValidationTables runValidation(const SweepOptions& o) {
     }
 
     // The reference library's own scene at its particle count, 1 simulated second.
-    if (!o.quick && wanted(o, "dfsph") && wantedCase(o, "anchor")) {
+    if (!o.quick && solverWanted(o, "dfsph") && wantedCase(o, "anchor")) {
         say(o, "validation: the reference library's dam break");
         CaseSpec spec;
         spec.scene = "dam_break_reference";

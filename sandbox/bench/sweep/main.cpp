@@ -169,9 +169,7 @@ int main(int argc, char** argv) {
         }
         for (const auto& [name, runs] : mn::bench::validationRunLists(options))
             for (const mn::bench::CaseSpec& c : runs)
-                if (options.solvers.empty() ||
-                    std::find(options.solvers.begin(), options.solvers.end(), c.solver) != options.solvers.end())
-                    std::cout << name << ": " << specLine(c) << "\n";
+                if (mn::bench::solverWanted(options, c.solver)) std::cout << name << ": " << specLine(c) << "\n";
         return 0;
     }
     const auto t0 = std::chrono::steady_clock::now();
