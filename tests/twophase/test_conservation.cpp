@@ -3,10 +3,12 @@
 // container; a shortened run of the thesis's scene 1; the engine module.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "TwoPhaseTestUtil.h"
+#include "minnaert/engine/Access.h"
 #include "minnaert/engine/Engine.h"
 #include "minnaert/sph/SphModule.h"
 #include "minnaert/sph/twophase/TwoPhaseModule.h"
@@ -95,6 +97,45 @@ TEST_CASE("thesis scene 1 (drop into pool), coarse and short: stable, nothing lo
                                           << " created " << d.airCreated << " escaped " << d.airEscaped
                                           << " handed over " << d.airHandedOver << " max disp/h " << maxDisp);
     CHECK(maxDisp < 1.0f);
+}
+
+TEST_CASE("engine: the two-phase forces' Force::declare reaches sph.forces, under the engine as without") {
+    // Projection (dfsph): the colour field only; drag (wcsph): also the step-start record
+    // and the air's density that AirStepStart writes. Stepped with access checked.
+    for (const char* solver : {"dfsph", "wcsph"}) {
+        CAPTURE(solver);
+        SerialJobSystem jobs;
+        test::PoolOptions o;
+        o.solver = solver;
+        o.air = R"({ "blocks": [ {"shape": "sphere", "center": [0, 0.045, 0], "radius": 0.02} ] })";
+        ConfigReader r = ConfigReader::fromString(test::poolJson(o), "<test>");
+        SceneConfig sph = readSphConfig(r);
+        twophase::AirConfig air = twophase::readAirConfig(r);
+        r.finish();
+        twophase::configurePhases(air, sph);
+        const bool drag = std::string(solver) == "wcsph";
+        Engine engine(jobs);
+        auto& sphModule = engine.emplaceModule<SphModule>(sph);
+        auto& tpModule = engine.emplaceModule<twophase::TwoPhaseModule>(air);
+        engine.build();
+        const SystemDesc& forces = engine.stepGraph().system(std::size_t(engine.stepGraph().indexOf("sph.forces")));
+        const auto writes = [&](const char* c) {
+            return std::find(forces.writes.begin(), forces.writes.end(), c) != forces.writes.end();
+        };
+        CHECK(writes("particles.acceleration"));
+        for (const char* c : {"particles.twophase.colour", "particles.twophase.colourNormal",
+                              "particles.twophase.colourLaplacian"})
+            CHECK_MESSAGE(writes(c), c);
+        CHECK(writes("particles.twophase.startPosition") == drag);
+        CHECK(writes("particles.twophase.startVelocity") == drag);
+        CHECK(writes("particles.density") == drag);
+        // The Simulation's own sph.forces declares the same.
+        for (const SystemDesc& d : sphModule.simulation().declaredStepSystems())
+            if (d.name == "sph.forces") CHECK(d.writes == forces.writes);
+        tpModule.initialize(jobs);
+        REQUIRE(access::checking());
+        for (int k = 0; k < 5; ++k) CHECK_NOTHROW(engine.step(sphModule.nextTimeStep(jobs, 0.01f)));
+    }
 }
 
 TEST_CASE("engine: TwoPhaseModule runs after sph.integrate and keeps the air's books every step") {

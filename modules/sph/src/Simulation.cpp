@@ -110,10 +110,9 @@ std::size_t Simulation::addParticles(std::span<const Vec3f> positions, std::span
 void Simulation::addForce(std::unique_ptr<Force> force) {
     std::vector<std::string> writes;
     force->declare(*table_, writes);
-    // Before the first step the declarations reach sph.forces (and, through stepSystems, an
-    // engine that registers them later); a force added afterwards was declared by its owner
-    // (TwoPhase's forceAccess).
-    if (!writes.empty() && !graph_) extendStepSystem("sph.forces", {}, writes);
+    // The declarations reach sph.forces (and, through declaredStepSystems, an engine that
+    // registers the step later); after the first step the graph is fixed.
+    if (!writes.empty()) extendStepSystem("sph.forces", {}, writes);
     forces_.push_back(std::move(force));
 }
 

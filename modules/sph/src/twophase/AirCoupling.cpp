@@ -23,6 +23,12 @@ TwoPhaseColumns registerTwoPhaseColumns(Table& table) {
     return c;
 }
 
+void AirStepStart::declare(Table& table, std::vector<std::string>& writes) {
+    registerTwoPhaseColumns(table);
+    for (const char* c : {"particles.density", "particles.twophase.startPosition", "particles.twophase.startVelocity"})
+        writes.push_back(c);
+}
+
 void AirStepStart::apply(ForceContext& ctx) {
     const TwoPhaseColumns c = registerTwoPhaseColumns(ctx.table);
     const ParticleView& p = ctx.particles;

@@ -50,8 +50,16 @@ void configurePhases(AirConfig& air, SceneConfig& sph) {
 TwoPhase::TwoPhase(Simulation& sim, const AirConfig& config)
     : sim_(sim), config_(config), coupling_(config_), lifecycle_(config_) {
     sim_.addStepSystem(stepSystem());
-    const auto [reads, writes] = forceAccess();
-    sim_.extendStepSystem("sph.forces", reads, writes);
+    if (!config_.enabled) return;
+    // Forces after the scene's own (gravity, viscosity): colour field + 3.18, 3.21, and (drag,
+    // thesis) the record of the step's start state for the coupling. Added here, before an
+    // engine registers the step, so that their Force::declare reaches sph.forces.
+    sim_.addForce(std::make_unique<SurfaceTension_Thesis>(config_.surfaceTension, config_.surfaceThreshold,
+                                                         config_.wallColour,
+                                                         config_.curvatureDivergence ? Curvature::Divergence
+                                                                                     : Curvature::Laplacian));
+    if (config_.buoyancy > 0) sim_.addForce(std::make_unique<Buoyancy_Thesis>(config_.buoyancy));
+    if (config_.coupling.model != CouplingModel::Projection) sim_.addForce(std::make_unique<AirStepStart>(config_));
 }
 
 const std::vector<std::string>& TwoPhase::resources() {
@@ -67,14 +75,6 @@ SystemDesc TwoPhase::stepSystem() {
     // Moves, adds and removes air rows, hands voids over to the bubbles.
     return {"twophase.afterStep", {}, {"particles", "twophase.diagnostics", "air.handovers"},
             [tp](SystemContext& c) { tp->afterStep(c.jobs, float(c.dt)); }};
-}
-
-std::pair<std::vector<std::string>, std::vector<std::string>> TwoPhase::forceAccess() const {
-    if (!config_.enabled) return {};
-    // The colour field with surface tension (3.14-3.18) and buoyancy (3.21); the drag and
-    // thesis couplings' record of the step's start (AirStepStart).
-    return {{}, {"particles.twophase.colour", "particles.twophase.colourNormal", "particles.twophase.colourLaplacian",
-                 "particles.twophase.startPosition", "particles.twophase.startVelocity"}};
 }
 
 void TwoPhase::initialize(JobSystem& jobs) {
@@ -102,14 +102,6 @@ void TwoPhase::initialize(JobSystem& jobs) {
     if (projection)
         ph[kAir].inertia = ph[kAir].particleMass + config_.coupling.addedMass * ph[kLiquid].particleMass;
     diag_.airSeeded = lifecycle_.seed(jobs, sim_, cols_);
-    // Forces after the scene's own (gravity, viscosity): colour field + 3.18, 3.21,
-    // and (drag, thesis) the record of the step's start state for the coupling.
-    sim_.addForce(std::make_unique<SurfaceTension_Thesis>(config_.surfaceTension, config_.surfaceThreshold,
-                                                         config_.wallColour,
-                                                         config_.curvatureDivergence ? Curvature::Divergence
-                                                                                     : Curvature::Laplacian));
-    if (config_.buoyancy > 0) sim_.addForce(std::make_unique<Buoyancy_Thesis>(config_.buoyancy));
-    if (!projection) sim_.addForce(std::make_unique<AirStepStart>(config_));
     updateCounts();
 }
 

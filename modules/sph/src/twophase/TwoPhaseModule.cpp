@@ -7,10 +7,11 @@ void TwoPhaseModule::registerWith(Registry& registry) {
     Simulation& sim = world.resource<Simulation>("sph.simulation");
     twoPhase_ = &world.addResource<TwoPhase>("twophase", std::make_unique<TwoPhase>(sim, config_));
     for (const std::string& r : TwoPhase::resources()) registry.declareResource(r);
-    // The same system and force access that the Simulation's own step has.
+    // The same system and force access that the Simulation's own step has: the forces the
+    // TwoPhase added declared their columns on the Simulation's sph.forces (Force::declare).
     registry.addSystem(Phase::Step, twoPhase_->stepSystem());
-    const auto [reads, writes] = twoPhase_->forceAccess();
-    registry.extendSystem(Phase::Step, "sph.forces", reads, writes);
+    for (const SystemDesc& d : sim.declaredStepSystems())
+        if (d.name == "sph.forces") registry.extendSystem(Phase::Step, d.name, d.reads, d.writes);
 }
 
 }  // namespace mn::sph::twophase

@@ -109,6 +109,8 @@ public:
     void stageIntegrate(JobSystem& jobs, float dt);   // x += dt v, projection, checks, diagnostics
 
     // ---- extension points ----
+    // Runs after the forces added before it; what its Force::declare names extends
+    // sph.forces (so a force that declares columns comes before the first step).
     void addForce(std::unique_ptr<Force> force);
     // An extra time-step limit [s] (e.g. air displacement per step); name shows in dtLimit.
     void addTimeStepLimit(std::string name, std::function<float(const ForceContext&)> limit);

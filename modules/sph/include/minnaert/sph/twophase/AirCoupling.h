@@ -87,6 +87,8 @@ public:
     AirStepStart(const AirConfig& config) : config_(config) {}
     const char* name() const override { return "twophase.stepStart"; }
     void apply(ForceContext& ctx) override;
+    // The two-phase columns; writes the start record and the air's density.
+    void declare(Table& table, std::vector<std::string>& writes) override;
     float maxTimeStep(const ForceContext& ctx) const override;
 
 private:

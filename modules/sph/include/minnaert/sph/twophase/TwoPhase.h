@@ -39,7 +39,8 @@ void configurePhases(AirConfig& air, SceneConfig& sph);
 
 class TwoPhase {
 public:
-    // Adds stepSystem() to sim's step and forceAccess() to its sph.forces: the
+    // Adds stepSystem() to sim's step and, with air, the forces (surface tension,
+    // buoyancy, step-start record), whose Force::declare extends sph.forces: the
     // TwoPhase must live as long as sim is stepped.
     TwoPhase(Simulation& sim, const AirConfig& config);
     TwoPhase(const TwoPhase&) = delete;
@@ -47,16 +48,14 @@ public:
     bool enabled() const { return config_.enabled; }
 
     // sim.initialize, then: matched air stiffness (k_air rho0_air = k_liq rho0_liq)
-    // unless the scene gives one, the air blocks, the forces (surface tension,
-    // buoyancy, step-start record) and the air time-step limit. Once.
+    // unless the scene gives one, the air's added mass (projection) and the air
+    // blocks. Once.
     void initialize(JobSystem& jobs);
 
     // The system "twophase.afterStep", run after sph.integrate: air coupling,
     // trapped/escape/entrainment, diagnostics (it adds and removes rows).
     SystemDesc stepSystem();
-    // The columns the two-phase forces touch inside sph.forces: {reads, writes}.
-    std::pair<std::vector<std::string>, std::vector<std::string>> forceAccess() const;
-    // The resources stepSystem() and forceAccess() name beyond the SPH module's.
+    // The resources stepSystem() and the forces name beyond the SPH module's.
     static const std::vector<std::string>& resources();
 
     // sim.nextTimeStep + sim.step (which runs twophase.afterStep); returns dt.
