@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""Charts of bench_sweep's CSV tables (docs/BENCHMARKS.md).
+"""Charts of bench_sweep's CSV tables (docs/BENCHMARKS.md, docs/VALIDATION.md).
 
-    /usr/bin/python3 docs/charts/make_charts.py CSV_DIR CHART_DIR [--page docs/BENCHMARKS.md] [--svg]
+    /usr/bin/python3 docs/charts/make_charts.py CSV_DIR CHART_DIR [--page PAGE ...] [--svg]
 
 Reads whichever of sweep.csv, sweep_runs.csv, stability.csv, scaling.csv,
 sound_oscillator.csv, sound_radius.csv, knobs.csv exist in CSV_DIR and writes
@@ -32,8 +32,10 @@ PNG charts (and SVG with --svg) into CHART_DIR:
   validation_impact  drop impacts in Froude-Weber space against the regular-entrainment
                      band, and the measured impact numbers' error against cost
                      (validation_impact.csv; impact_chart.py)
-With --page, the tables between <!-- BEGIN name --> and <!-- END name --> markers
-in that Markdown file are regenerated from the CSVs (the rest is left alone).
+With --page (repeatable), the tables between <!-- BEGIN name --> and <!-- END name -->
+markers are regenerated from the CSVs in whichever of the pages has the markers (the
+rest is left alone): docs/BENCHMARKS.md has the speed tables (sweep, scaling, sound,
+knobs), docs/VALIDATION.md the stability map and the validation_* blocks.
 A CSV_DIR written by `bench_sweep --only validation` fills the validation_*
 blocks (its machine.csv the validation_machine block; the machine_voices.csv of a
 `--scenes voices` run the validation_voices_machine block).
@@ -824,24 +826,31 @@ def page_tables(d):
     return t
 
 
-def update_page(page, tables):
-    with open(page) as f:
-        text = f.read()
+def update_pages(pages, tables):
+    texts = {}
+    for page in pages:
+        with open(page) as f:
+            texts[page] = f.read()
     for name, body in tables.items():
         pattern = re.compile(r"(<!-- BEGIN %s -->\n).*?(<!-- END %s -->)" % (name, name), re.S)
-        text, n = pattern.subn(lambda m: m.group(1) + body + "\n" + m.group(2), text)
-        if n == 0:
-            print(f"note: no <!-- BEGIN {name} --> marker in {page}", file=sys.stderr)
-    with open(page, "w") as f:
-        f.write(text)
-    print("updated", page)
+        found = 0
+        for page in pages:
+            texts[page], n = pattern.subn(lambda m: m.group(1) + body + "\n" + m.group(2), texts[page])
+            found += n
+        if found == 0:
+            print(f"note: no <!-- BEGIN {name} --> marker in {', '.join(pages)}", file=sys.stderr)
+    for page in pages:
+        with open(page, "w") as f:
+            f.write(texts[page])
+        print("updated", page)
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("csv_dir")
     ap.add_argument("chart_dir")
-    ap.add_argument("--page", help="Markdown page whose marked tables are regenerated")
+    ap.add_argument("--page", action="append", default=[],
+                    help="Markdown page whose marked tables are regenerated (repeatable)")
     ap.add_argument("--svg", action="store_true", help="also write SVG (larger files; PNG only by default)")
     args = ap.parse_args()
     global WRITE_SVG
@@ -880,7 +889,7 @@ def main():
     if args.page:
         tables = page_tables(d)
         tables.update(rise_charts.rise_tables(d["validation_rise"], d["validation_rise_order"]))
-        update_page(args.page, tables)
+        update_pages(args.page, tables)
     return 0
 
 

@@ -1,4 +1,4 @@
-# Tests of bench_sweep's harness (issue 9): Pareto front, CSV, stability
+# Tests of bench_sweep's harness: Pareto front, CSV, stability
 # classifier (synthetic series and real runs), a tiny sweep and its chart.
 if(TARGET mn_bench_sweep_core)
   mn_add_test(test_bench
@@ -6,7 +6,7 @@ if(TARGET mn_bench_sweep_core)
     LIBS mn_bench_sweep_core
     LABELS bench)
   # The validation cases in --quick form, each with an error bound against its
-  # reference (`ctest -L validation`; `-L bench` matches it too).
+  # reference (`ctest -L bench_validation`; `-L bench` matches it too).
   mn_add_test(test_bench_validation
     SOURCES test_validation.cpp
     LIBS mn_bench_sweep_core

@@ -1,5 +1,5 @@
 // bench_sweep's validation section in its --quick form: each case against its
-// published reference with an error bound (docs/BENCHMARKS.md, "Validation").
+// published reference with an error bound (docs/VALIDATION.md).
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -107,7 +107,7 @@ TEST_CASE("validation: the dam break's surge front against Koshizuka & Oka's exp
 TEST_CASE("validation: a resting bubble's pressure jump is Laplace's 2 sigma / R within 25 % at 3.5 spacings") {
     const Runs r = quickRuns();
     // 3,375 particles, R = 3.5 spacings, 0.15-0.3 s: measured 1.17 of 2 sigma / R (0.94 at 4.7
-    // spacings in test_twophase; 0.68 at 7: not converged, docs/BENCHMARKS.md).
+    // spacings in test_twophase; 0.73 at 7: not converged, docs/VALIDATION.md).
     const double e = r.error("laplace", "jump_error", "dfsph", 0.01, 1);
     INFO("jump error at s = 10 mm: " << e);
     REQUIRE(std::isfinite(e));
@@ -124,7 +124,7 @@ TEST_CASE("validation: a resting bubble's pressure jump is Laplace's 2 sigma / R
 TEST_CASE("validation: the oscillating drop starts in its l = 2 mode and its fit is written") {
     // The set-up is asserted closely; the period against Rayleigh's only loosely: the mode
     // does not stay clean (its amplitude grows, its period wanders by resolution and step,
-    // 0.85-2.1 of Rayleigh's over 5-13 spacings: docs/BENCHMARKS.md), so the bound is that
+    // 0.85-2.1 of Rayleigh's over 5-13 spacings: docs/VALIDATION.md), so the bound is that
     // scatter's, not the reference's.
     const Runs r = quickRuns();
     const double s = 0.05 / 6;
@@ -218,7 +218,7 @@ TEST_CASE("validation: rendered bubble voices ring at Minnaert's frequency and d
             CHECK(std::abs(num(row, "f_error")) < 0.002);
             CHECK(std::abs(num(row, "decay_error_model")) < 0.02);
             if (model == "devin") CHECK(std::abs(num(row, "decay_error_devin")) < 0.02);
-            // van den Doel's fit is 11 to 13 % below Devin's damping (docs/BENCHMARKS.md).
+            // van den Doel's fit is 11 to 13 % below Devin's damping (docs/VALIDATION.md).
             if (model == "vanDenDoel") CHECK(num(row, "decay_error_devin") < -0.05);
             if (glide > 0) CHECK(std::abs(num(row, "rise_error")) < 0.02);
             CHECK(num(row, "ns_per_voice_sample") > 0);
@@ -254,7 +254,7 @@ TEST_CASE("validation: a resolved bubble rises within 20 % of the spherical-cap 
     CHECK(num("wall_factor") == doctest::Approx(1.13 * std::exp(-num("d_e") / 0.378)).epsilon(1e-6));
     CHECK(num("window_steps") >= 10);
     // At the quick case's 15.8 mm (3.8 spacings across the bubble) the speed follows the shape
-    // the bubble takes (round 0.86-1.04, flattened 0.55-0.7 of U_ref; docs/BENCHMARKS.md),
+    // the bubble takes (round 0.86-1.04, flattened 0.55-0.7 of U_ref; docs/VALIDATION.md),
     // so this asserts that it rises as a resolved cap bubble; within 20 %: test_rise at 12.6 mm.
     CHECK(num("u_over_u_ref") > 0.6);
     CHECK(num("u_over_u_ref") < 1.2);

@@ -145,7 +145,7 @@ TEST_CASE("a resting bubble holds a pressure jump within 20 % of Laplace's 2 sig
     // Parasitic currents: measured up to 0.19 m/s (the thesis's laplacian curvature: 0.76).
     CHECK(vmax < 0.3);
     // Measured 0.94 (divergence curvature, walls of colour 1). Not converged in the spacing:
-    // 1.29 at 3.5 spacings, 0.68 at 7 (docs/BENCHMARKS.md, "Surface tension").
+    // 0.94 at 3.5 spacings, 0.73 at 7 (docs/VALIDATION.md, "Surface tension").
     CHECK(jump > 0.8 * laplace);
     CHECK(jump < 1.2 * laplace);
 }

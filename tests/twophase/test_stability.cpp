@@ -3,7 +3,7 @@
 // stays finite, loses nothing, its air moves less than h per step and no speed
 // runs away. The default settings (DFSPH, air in the projection, factor 1) must be stable
 // over the whole ratio range; the weakly compressible solver's drag and thesis couplings
-// are reported for contrast (docs/BENCHMARKS.md has the full map with the resting-pool
+// are reported for contrast (docs/VALIDATION.md has the full map with the resting-pool
 // checks).
 #include <doctest/doctest.h>
 

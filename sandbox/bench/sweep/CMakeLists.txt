@@ -1,4 +1,4 @@
-# bench_sweep: speed against accuracy across the modules (issue 9, docs/BENCHMARKS.md).
+# bench_sweep: speed against accuracy across the modules (docs/BENCHMARKS.md, docs/VALIDATION.md).
 # Everything but main() is the static library mn_bench_sweep_core, which the
 # tests (tests/bench) link and which other tests may reuse (StabilityClassifier.h,
 # Pareto.h, CaseRunner.h).

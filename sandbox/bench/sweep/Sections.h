@@ -1,5 +1,6 @@
 #pragma once
-// The parts of bench_sweep, each writing one CSV table (see docs/BENCHMARKS.md):
+// The parts of bench_sweep, each writing one CSV table (docs/BENCHMARKS.md; validation and
+// the stability map: docs/VALIDATION.md):
 //   sweep      solver x spacing x time-step factor on the standard cases ->
 //              sweep_runs.csv (one row per run) and sweep.csv (one row per run and
 //              error metric, with the Pareto front of error against cost marked)

@@ -65,7 +65,7 @@ double interpolate(const std::vector<std::pair<double, double>>& p, double x) {
 
 // The reference library's figures for its dam break on this machine kind
 // (SPlisHSPlasH DamBreakModel at 59,319 particles, DFSPH, 2 threads; the
-// project's shared/anchors.csv, docs/BENCHMARKS.md "The reference library's dam break").
+// project's shared/anchors.csv, docs/VALIDATION.md "The reference library's dam break").
 constexpr double kAnchorParticles = 59319;
 constexpr double kAnchorCost = 41.0;              // wall s per simulated s
 constexpr double kAnchorDensityError = 0.045e-2;  // average over all steps (fraction)

@@ -1,4 +1,4 @@
-// bench_sweep: speed against accuracy for the Minnaert modules (docs/BENCHMARKS.md).
+// bench_sweep: speed against accuracy for the Minnaert modules (docs/BENCHMARKS.md, docs/VALIDATION.md).
 //   bench_sweep [--out DIR] [--quick] [--only sweep,stability,scaling,sound,knobs,validation]
 //               [--max-particles N] [--scenes tank,dambreak,...] [--solvers dfsph,...]
 //               [--scene-dir scenes] [--list]
