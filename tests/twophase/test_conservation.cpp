@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "TwoPhaseTestUtil.h"
 #include "minnaert/engine/Access.h"
@@ -99,20 +100,28 @@ TEST_CASE("thesis scene 1 (drop into pool), coarse and short: stable, nothing lo
     CHECK(maxDisp < 1.0f);
 }
 
+namespace {
+// The test pool with a 2 cm ball of air, its phases configured for the solver.
+std::pair<SceneConfig, twophase::AirConfig> pooledBall(const char* solver) {
+    test::PoolOptions o;
+    o.solver = solver;
+    o.air = R"({ "blocks": [ {"shape": "sphere", "center": [0, 0.045, 0], "radius": 0.02} ] })";
+    ConfigReader r = ConfigReader::fromString(test::poolJson(o), "<test>");
+    SceneConfig sph = readSphConfig(r);
+    twophase::AirConfig air = twophase::readAirConfig(r);
+    r.finish();
+    twophase::configurePhases(air, sph);
+    return {sph, air};
+}
+}  // namespace
+
 TEST_CASE("engine: the two-phase forces' Force::declare reaches sph.forces, under the engine as without") {
     // Projection (dfsph): the colour field only; drag (wcsph): also the step-start record
     // and the air's density that AirStepStart writes. Stepped with access checked.
     for (const char* solver : {"dfsph", "wcsph"}) {
         CAPTURE(solver);
         SerialJobSystem jobs;
-        test::PoolOptions o;
-        o.solver = solver;
-        o.air = R"({ "blocks": [ {"shape": "sphere", "center": [0, 0.045, 0], "radius": 0.02} ] })";
-        ConfigReader r = ConfigReader::fromString(test::poolJson(o), "<test>");
-        SceneConfig sph = readSphConfig(r);
-        twophase::AirConfig air = twophase::readAirConfig(r);
-        r.finish();
-        twophase::configurePhases(air, sph);
+        auto [sph, air] = pooledBall(solver);
         const bool drag = std::string(solver) == "wcsph";
         Engine engine(jobs);
         auto& sphModule = engine.emplaceModule<SphModule>(sph);
@@ -140,13 +149,7 @@ TEST_CASE("engine: the two-phase forces' Force::declare reaches sph.forces, unde
 
 TEST_CASE("engine: TwoPhaseModule runs after sph.integrate and keeps the air's books every step") {
     SerialJobSystem jobs;
-    test::PoolOptions o;
-    o.air = R"({ "blocks": [ {"shape": "sphere", "center": [0, 0.045, 0], "radius": 0.02} ] })";
-    ConfigReader r = ConfigReader::fromString(test::poolJson(o), "<test>");
-    SceneConfig sph = readSphConfig(r);
-    twophase::AirConfig air = twophase::readAirConfig(r);
-    r.finish();
-    twophase::configurePhases(air, sph);
+    auto [sph, air] = pooledBall("dfsph");
     Engine engine(jobs);
     auto& sphModule = engine.emplaceModule<SphModule>(sph);
     auto& tpModule = engine.emplaceModule<twophase::TwoPhaseModule>(air);
