@@ -1,4 +1,4 @@
-// Bad input and faults (issue 21): no hang, no lost or damaged file, no wrong
+// Bad input and faults: no hang, no lost or damaged file, no wrong
 // exit code, no silently accepted nonsense. Each case runs the executable under
 // a time limit (ChildProcess) or loads the scene in-process, and names the
 // behaviour it pins down.

@@ -1,4 +1,4 @@
-// Fuzzing the sandbox's inputs (issue 21): mutations of every shipped scene and
+// Fuzzing the sandbox's inputs: mutations of every shipped scene and
 // of the command line, each run as a child process under a time limit. Every
 // run must end in time with an exit code in {0, 2, 3, 4} (never a hang, a
 // crash or a signal) and, when it refuses the input, say why on stderr.

@@ -5,8 +5,8 @@
 #include <stdexcept>
 
 #include "minnaert/sph/Force.h"
-#include "minnaert/sph/twophase/Buoyancy_Thesis.h"         // two-phase (issue 4)
-#include "minnaert/sph/twophase/SurfaceTension_Thesis.h"  // two-phase (issue 4)
+#include "minnaert/sph/twophase/Buoyancy_Thesis.h"         // two-phase
+#include "minnaert/sph/twophase/SurfaceTension_Thesis.h"  // two-phase
 
 namespace mn::sph {
 
