@@ -42,6 +42,10 @@ foreach(m IN LISTS MN_MODULES)
   endif()
 endforeach()
 
+# The scene-to-engine wiring (scene files, the runner, render preparation): above
+# the modules, below the sandbox; installed for engines that embed Minnaert.
+add_subdirectory(runtime)
+
 if(MN_BUILD_SANDBOX)
   add_subdirectory(sandbox)
 endif()

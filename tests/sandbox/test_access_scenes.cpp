@@ -11,11 +11,12 @@
 #include <minnaert/engine/Access.h>
 
 #include "AppOptions.h"
-#include "Scene.h"
-#include "SceneRunner.h"
+#include <minnaert/runtime/Scene.h>
+#include <minnaert/runtime/SceneRunner.h>
 
 using namespace mn;
 using namespace mn::app;
+using namespace mn::runtime;
 
 TEST_CASE("shipped scenes: two frames of every scene's graphs with declared access checked") {
     namespace fs = std::filesystem;

@@ -7,13 +7,14 @@
 
 #include "AppOptions.h"
 #include "AudioLoadRun.h"
-#include "AudioPipeline.h"
-#include "Scene.h"
+#include <minnaert/runtime/AudioPipeline.h>
+#include <minnaert/runtime/Scene.h>
 
 #if MN_HAVE_AUDIO && MN_HAVE_SPH
 
 using namespace mn;
 using namespace mn::app;
+using namespace mn::runtime;
 
 namespace {
 const std::string kScenes = std::string(MN_SOURCE_DIR) + "/scenes/";

@@ -18,15 +18,15 @@
 
 #include <minnaert/engine/Trace.h>
 
-#include "AudioPipeline.h"
-#include "Scene.h"
+#include <minnaert/runtime/AudioPipeline.h>
+#include <minnaert/runtime/Scene.h>
 
 #if MN_HAVE_AUDIO
 #include <minnaert/audio/VoiceModule.h>
 #include <minnaert/bubbles/BubbleEvent.h>
 
 using namespace mn;
-using namespace mn::app;
+using namespace mn::runtime;
 
 namespace {
 

@@ -23,8 +23,8 @@
 #include "ChildProcess.h"
 #include "ExitCode.h"
 #include "OutputChecks.h"
-#include "Plausibility.h"
-#include "Scene.h"
+#include <minnaert/runtime/Plausibility.h>
+#include <minnaert/runtime/Scene.h>
 
 #if MN_HAVE_SPH
 #include <minnaert/engine/JobSystem.h>
@@ -35,6 +35,7 @@
 
 using namespace mn;
 using namespace mn::app;
+using namespace mn::runtime;
 using namespace mn::test;
 namespace fs = std::filesystem;
 

@@ -14,14 +14,15 @@
 #include "ChildProcess.h"
 #include "FrameBuilder.h"
 #include "OutputChecks.h"
-#include "Scene.h"
-#include "SceneRunner.h"
+#include <minnaert/runtime/Scene.h>
+#include <minnaert/runtime/SceneRunner.h>
 
 #include <minnaert/sph/Simulation.h>
 #include <minnaert/surface/SurfaceExtractor.h>
 
 using namespace mn;
 using namespace mn::app;
+using namespace mn::runtime;
 
 namespace {
 

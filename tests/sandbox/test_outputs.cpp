@@ -10,15 +10,16 @@
 
 #include "ChildProcess.h"
 #include "OutputChecks.h"
-#include "ParticleBudget.h"
+#include <minnaert/runtime/ParticleBudget.h>
 #include "output/MetricsWriter.h"
 #include "output/OutputDir.h"
-#include "output/OutputError.h"
+#include <minnaert/runtime/OutputError.h>
 #include "output/VtuWriter.h"
 #include <minnaert/audio/WavFile.h>
 
 using namespace mn;
 using namespace mn::app;
+using namespace mn::runtime;
 using namespace mn::test;
 
 TEST_CASE("VTU snapshot holds every particle and its columns") {

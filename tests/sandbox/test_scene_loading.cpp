@@ -11,10 +11,11 @@
 #include "AppOptions.h"
 #include "ChildProcess.h"
 #include "ExitCode.h"
-#include "Scene.h"
+#include <minnaert/runtime/Scene.h>
 
 using namespace mn;
 using namespace mn::app;
+using namespace mn::runtime;
 using namespace mn::test;
 
 namespace {

@@ -12,11 +12,12 @@
 #endif
 
 #include "AppOptions.h"
-#include "Scene.h"
-#include "SceneRunner.h"
-#include "output/OutputError.h"
+#include <minnaert/runtime/Scene.h>
+#include <minnaert/runtime/SceneRunner.h>
+#include <minnaert/runtime/OutputError.h>
 
 namespace mn::app {
+using namespace mn::runtime;
 namespace {
 
 using Clock = std::chrono::steady_clock;

@@ -17,9 +17,11 @@
 #include <optional>
 #include <string>
 
-#include "AudioPipeline.h"
+#include <minnaert/runtime/AudioPipeline.h>
 
 namespace mn::app {
+
+using runtime::AudioPipeline;
 
 struct AudioLoadOptions {
     std::string scene = "scenes/dam_break.json";

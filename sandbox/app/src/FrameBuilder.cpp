@@ -6,8 +6,8 @@
 
 #include <minnaert/engine/Trace.h>
 
-#include "Scene.h"
-#include "SceneRunner.h"
+#include <minnaert/runtime/Scene.h>
+#include <minnaert/runtime/SceneRunner.h>
 
 #if MN_HAVE_RENDER
 #include <minnaert/render/ParticleColors.h>
@@ -18,9 +18,10 @@
 #if MN_HAVE_SPH
 #include <minnaert/sph/Simulation.h>
 #endif
-#include "BubblePipeline.h"
+#include <minnaert/runtime/BubblePipeline.h>
 
 namespace mn::app {
+using namespace mn::runtime;
 
 struct FrameBuilder::Impl {
     const Scene* scene = nullptr;

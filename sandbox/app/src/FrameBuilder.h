@@ -16,10 +16,16 @@
 #include <minnaert/render/RenderConfig.h>
 #endif
 
-namespace mn::app {
-
+namespace mn::runtime {
 class SceneRunner;
 struct Scene;
+}  // namespace mn::runtime
+
+namespace mn::app {
+
+using runtime::Scene;
+using runtime::SceneRunner;
+
 
 class FrameBuilder {
 public:

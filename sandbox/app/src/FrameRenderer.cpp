@@ -4,9 +4,9 @@
 #include <chrono>
 
 #include "FrameBuilder.h"
-#include "Scene.h"
-#include "SceneRunner.h"
-#include "output/OutputError.h"
+#include <minnaert/runtime/Scene.h>
+#include <minnaert/runtime/SceneRunner.h>
+#include <minnaert/runtime/OutputError.h>
 
 #if MN_HAVE_RENDER
 #include <minnaert/render/GlContext.h>
@@ -16,6 +16,7 @@
 #endif
 
 namespace mn::app {
+using namespace mn::runtime;
 
 #if MN_HAVE_RENDER
 namespace {

@@ -7,10 +7,16 @@
 
 #include "FrameCost.h"
 
-namespace mn::app {
-
+namespace mn::runtime {
 class SceneRunner;
 struct Scene;
+}  // namespace mn::runtime
+
+namespace mn::app {
+
+using runtime::Scene;
+using runtime::SceneRunner;
+
 
 class FrameRenderer {
 public:

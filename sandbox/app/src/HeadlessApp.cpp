@@ -17,22 +17,23 @@
 #endif
 
 #include "AppOptions.h"
-#include "BubblePipeline.h"
+#include <minnaert/runtime/BubblePipeline.h>
 #include "ExitCode.h"
 #include "FrameRenderer.h"
 #include "Interrupt.h"
 #include "Progress.h"
-#include "SceneRunner.h"
+#include <minnaert/runtime/SceneRunner.h>
 #include "output/BubbleEventCsv.h"
-#include "Plausibility.h"
+#include <minnaert/runtime/Plausibility.h>
 #include "output/MetricsWriter.h"
 #include "output/Mp4Encoder.h"
 #include "output/SoundReport.h"
 #include "output/OutputDir.h"
-#include "output/OutputError.h"
+#include <minnaert/runtime/OutputError.h>
 #include "output/VtuWriter.h"
 
 namespace mn::app {
+using namespace mn::runtime;
 namespace {
 
 using Clock = std::chrono::steady_clock;

@@ -12,8 +12,8 @@
 #include "AppOptions.h"
 #include "ExitCode.h"
 #include "Interrupt.h"
-#include "Scene.h"
-#include "SceneRunner.h"
+#include <minnaert/runtime/Scene.h>
+#include <minnaert/runtime/SceneRunner.h>
 
 #if MN_HAVE_RENDER && MN_HAVE_SPH
 #include <SDL.h>
@@ -25,7 +25,7 @@
 #include <minnaert/render/RenderError.h>
 #include <minnaert/render/Renderer.h>
 
-#include "BubblePipeline.h"
+#include <minnaert/runtime/BubblePipeline.h>
 
 #include "FrameBuilder.h"
 #if MN_HAVE_SURFACE && MN_HAVE_SPH
@@ -35,6 +35,7 @@
 #endif
 
 namespace mn::app {
+using namespace mn::runtime;
 
 #if MN_HAVE_RENDER && MN_HAVE_SPH
 namespace {

@@ -4,14 +4,15 @@
 
 #include <imgui.h>
 
-#include "Scene.h"
-#include "SceneRunner.h"
+#include <minnaert/runtime/Scene.h>
+#include <minnaert/runtime/SceneRunner.h>
 
 #if MN_HAVE_SPH
 #include <minnaert/sph/PressureSolver.h>
 #endif
 
 namespace mn::app {
+using namespace mn::runtime;
 
 void uiFromScene(UiState& ui, const Scene& s) {
 #if MN_HAVE_SPH

@@ -4,10 +4,16 @@
 #include <string>
 #include <vector>
 
-namespace mn::app {
-
+namespace mn::runtime {
 class SceneRunner;
 struct Scene;
+}  // namespace mn::runtime
+
+namespace mn::app {
+
+using runtime::Scene;
+using runtime::SceneRunner;
+
 
 struct UiState {
     bool playing = true;

@@ -12,12 +12,13 @@
 #include "ExitCode.h"
 #include "HeadlessApp.h"
 #include "Interrupt.h"
-#include "Scene.h"
-#include "SceneRunner.h"
+#include <minnaert/runtime/Scene.h>
+#include <minnaert/runtime/SceneRunner.h>
 #include "WindowApp.h"
-#include "output/OutputError.h"
+#include <minnaert/runtime/OutputError.h>
 
 using namespace mn::app;
+using namespace mn::runtime;
 
 namespace {
 

@@ -121,7 +121,7 @@ MixResult measureMix(int voices, double audioSeconds, int bufferFrames, Interpol
 namespace {
 
 int loadedRun(mn::app::AudioLoadOptions o, std::string csv, std::string label, bool strict) {
-    o.report = [](double wall, const mn::app::AudioPipeline::LiveFigures& f) {
+    o.report = [](double wall, const mn::runtime::AudioPipeline::LiveFigures& f) {
         std::printf("  %6.0f s: callbacks %llu, underruns %llu, late callbacks %llu, events %llu, late %llu, p99 %.2f ms, max %.2f ms\n",
                     wall, (unsigned long long)f.callbacks, (unsigned long long)f.underruns(),
                     (unsigned long long)f.lateCallbacks, (unsigned long long)f.eventsPushed, (unsigned long long)f.late,

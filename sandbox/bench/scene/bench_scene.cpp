@@ -26,13 +26,14 @@
 
 #include "AppOptions.h"
 #include "FrameBuilder.h"
-#include "Scene.h"
-#include "SceneRunner.h"
+#include <minnaert/runtime/Scene.h>
+#include <minnaert/runtime/SceneRunner.h>
 
 #include <minnaert/sph/Simulation.h>
 
 using namespace mn;
 using namespace mn::app;
+using namespace mn::runtime;
 using Clock = std::chrono::steady_clock;
 
 namespace {

@@ -5,9 +5,10 @@
 #include <cstring>
 #include <fstream>
 
-#include "OutputError.h"
+#include <minnaert/runtime/OutputError.h>
 
 namespace mn::app {
+using namespace mn::runtime;
 
 void commitFile(const std::string& tmpPath, const std::string& path) {
     if (std::rename(tmpPath.c_str(), path.c_str()) != 0) {

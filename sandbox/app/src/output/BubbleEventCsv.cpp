@@ -3,9 +3,10 @@
 #include <cerrno>
 #include <cstring>
 
-#include "OutputError.h"
+#include <minnaert/runtime/OutputError.h>
 
 namespace mn::app {
+using namespace mn::runtime;
 
 BubbleEventCsv::BubbleEventCsv(const std::string& path) : path_(path) {
     file_ = std::fopen(path.c_str(), "w");

@@ -9,9 +9,10 @@
 #include <string>
 
 #include "AtomicFile.h"
-#include "OutputError.h"
+#include <minnaert/runtime/OutputError.h>
 
 namespace mn::app {
+using namespace mn::runtime;
 
 nlohmann::json timingsToJson(const StepTimings& timings) {
     nlohmann::json a = nlohmann::json::array();

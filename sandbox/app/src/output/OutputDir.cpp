@@ -7,9 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "OutputError.h"
+#include <minnaert/runtime/OutputError.h>
 
 namespace mn::app {
+using namespace mn::runtime;
 namespace fs = std::filesystem;
 
 OutputDir::OutputDir(std::string dir) : dir_(std::move(dir)) {

@@ -5,18 +5,10 @@
 #include <sstream>
 
 #include "AtomicFile.h"
-#include "OutputError.h"
+#include <minnaert/runtime/OutputError.h>
 
 namespace mn::app {
-
-void ParticleSnapshot::clear() {
-    position.clear();
-    velocity.clear();
-    phase.clear();
-    pressure.clear();
-    density.clear();
-    bubble.clear();
-}
+using namespace mn::runtime;
 
 namespace {
 

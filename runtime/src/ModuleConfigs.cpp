@@ -1,11 +1,11 @@
-#include "ModuleConfigs.h"
+#include "minnaert/runtime/ModuleConfigs.h"
 
 #include <minnaert/engine/Config.h>
 #if MN_HAVE_SPH
 #include <minnaert/sph/twophase/TwoPhase.h>
 #endif
 
-namespace mn::app {
+namespace mn::runtime {
 
 ModuleConfigs readModuleConfigs(ConfigReader& scene) {
     ModuleConfigs m;
@@ -107,4 +107,4 @@ std::vector<std::string> builtModules() {
     return names;
 }
 
-}  // namespace mn::app
+}  // namespace mn::runtime

@@ -1,4 +1,4 @@
-#include "Scene.h"
+#include "minnaert/runtime/Scene.h"
 
 #include <cmath>
 #include <filesystem>
@@ -12,9 +12,7 @@
 #include <minnaert/render/RenderConfig.h>
 #endif
 
-#include "AppOptions.h"
-
-namespace mn::app {
+namespace mn::runtime {
 
 namespace {
 
@@ -150,7 +148,7 @@ void checkRenderSize(const Scene& s) {
 
 }  // namespace
 
-Scene loadScene(const std::string& path, const AppOptions* options) {
+Scene loadScene(const std::string& path, const SceneOverrides* options) {
     Scene s;
     s.path = path;
     if (!std::filesystem::exists(path)) throw ConfigError(path + ": no such scene file");
@@ -173,7 +171,7 @@ Scene loadScene(const std::string& path, const AppOptions* options) {
     root.finish();
 
     if (options) {
-        const AppOptions& o = *options;
+        const SceneOverrides& o = *options;
         if (o.duration) s.run.duration = *o.duration;
         if (o.threads) s.run.threads = *o.threads;
         if (o.frameRate) {
@@ -246,4 +244,4 @@ std::string describeScene(const Scene& s) {
     return o.str();
 }
 
-}  // namespace mn::app
+}  // namespace mn::runtime

@@ -1,4 +1,4 @@
-#include "SceneRunner.h"
+#include "minnaert/runtime/SceneRunner.h"
 
 #include <algorithm>
 #include <chrono>
@@ -7,7 +7,7 @@
 
 #include <minnaert/engine/Config.h>
 
-#include "BubblePipeline.h"
+#include "minnaert/runtime/BubblePipeline.h"
 
 #if MN_HAVE_SPH
 #include <minnaert/sph/Diagnostics.h>
@@ -25,7 +25,7 @@
 #include <minnaert/surface/SurfaceModule.h>
 #endif
 
-namespace mn::app {
+namespace mn::runtime {
 
 SceneRunner::SceneRunner(const Scene& scene, AudioPipeline::Mode audio)
     : scene_(scene), audioMode_(audio) {
@@ -244,6 +244,15 @@ void SceneRunner::afterFrame() {
     totalEvents_ += frameEvents_.size();
 }
 
+void ParticleSnapshot::clear() {
+    position.clear();
+    velocity.clear();
+    phase.clear();
+    pressure.clear();
+    density.clear();
+    bubble.clear();
+}
+
 void SceneRunner::snapshot(ParticleSnapshot& out) const {
     out.clear();
 #if MN_HAVE_SPH
@@ -352,4 +361,4 @@ void SceneRunner::setLiquidViscosity(float viscosity) {
 #endif
 }
 
-}  // namespace mn::app
+}  // namespace mn::runtime

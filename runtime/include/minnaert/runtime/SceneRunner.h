@@ -23,11 +23,11 @@
 #include <minnaert/engine/Engine.h>
 #include <minnaert/engine/JobSystem.h>
 
-#include "AudioPipeline.h"
-#include "Plausibility.h"
-#include "Scene.h"
-#include "output/BubbleEventCsv.h"
-#include "output/VtuWriter.h"
+#include "minnaert/runtime/AudioPipeline.h"
+#include "minnaert/runtime/Plausibility.h"
+#include "minnaert/runtime/Scene.h"
+#include "minnaert/runtime/Snapshot.h"
+#include "minnaert/runtime/BubblePipeline.h"
 
 #if MN_HAVE_SPH
 namespace mn::sph {
@@ -46,9 +46,8 @@ namespace mn::surface {
 class SurfaceModule;
 }
 
-namespace mn::app {
+namespace mn::runtime {
 
-class BubblePipeline;
 
 // The simulation failed (NaN/Inf, a particle lost, a module error): exit 3.
 class SimulationError : public std::runtime_error {
@@ -143,4 +142,4 @@ private:
     std::uint64_t densitySamples_ = 0;
 };
 
-}  // namespace mn::app
+}  // namespace mn::runtime

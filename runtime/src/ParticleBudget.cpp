@@ -1,4 +1,4 @@
-#include "ParticleBudget.h"
+#include "minnaert/runtime/ParticleBudget.h"
 
 #include <unistd.h>
 
@@ -8,7 +8,7 @@
 #include <numbers>
 #include <sstream>
 
-namespace mn::app {
+namespace mn::runtime {
 namespace {
 
 using nlohmann::json;
@@ -141,4 +141,4 @@ std::string formatBytes(double bytes) {
     return buf;
 }
 
-}  // namespace mn::app
+}  // namespace mn::runtime

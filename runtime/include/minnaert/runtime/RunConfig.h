@@ -7,7 +7,7 @@ namespace mn {
 class ConfigReader;
 }
 
-namespace mn::app {
+namespace mn::runtime {
 
 struct OutputConfig {
     std::string dir;              // "" : out/<name>
@@ -34,4 +34,4 @@ struct RunConfig {
 // Reads the sandbox's keys from the scene root (fileStem names an unnamed scene).
 RunConfig readRunConfig(ConfigReader& scene, const std::string& fileStem);
 
-}  // namespace mn::app
+}  // namespace mn::runtime

@@ -13,7 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace mn::app {
+namespace mn::runtime {
 
 struct ParticleEstimate {
     double spacing = 0;           // [m]
@@ -42,4 +42,4 @@ double defaultMemoryBudget();
 // Human-readable bytes: "1.5 GiB".
 std::string formatBytes(double bytes);
 
-}  // namespace mn::app
+}  // namespace mn::runtime

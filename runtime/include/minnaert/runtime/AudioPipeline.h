@@ -44,7 +44,7 @@ class AudioStream;
 class VoiceModule;
 }
 
-namespace mn::app {
+namespace mn::runtime {
 
 struct Scene;
 
@@ -148,4 +148,4 @@ private:
     std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace mn::app
+}  // namespace mn::runtime

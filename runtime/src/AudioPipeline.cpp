@@ -1,4 +1,4 @@
-#include "AudioPipeline.h"
+#include "minnaert/runtime/AudioPipeline.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,8 @@
 
 #include <minnaert/engine/Config.h>
 
-#include "Scene.h"
-#include "output/OutputError.h"
+#include "minnaert/runtime/Scene.h"
+#include "minnaert/runtime/OutputError.h"
 
 #if MN_HAVE_AUDIO
 #include <atomic>
@@ -36,7 +36,7 @@
 #include <minnaert/audio/WaveBank.h>
 #endif
 
-namespace mn::app {
+namespace mn::runtime {
 
 #if MN_HAVE_AUDIO
 namespace {
@@ -401,4 +401,4 @@ std::uint64_t AudioPipeline::limitedFrames() const {
     return 0;
 }
 
-}  // namespace mn::app
+}  // namespace mn::runtime

@@ -1,10 +1,10 @@
-#include "BubblePipeline.h"
+#include "minnaert/runtime/BubblePipeline.h"
 
 #if MN_HAVE_BUBBLES
 #include <minnaert/bubbles/BubblePipeline.h>
 #endif
 
-namespace mn::app {
+namespace mn::runtime {
 
 BubblePipeline::BubblePipeline(bubbles::BubblePipeline* module) : module_(module) {}
 BubblePipeline::~BubblePipeline() = default;
@@ -106,4 +106,4 @@ void BubblePipeline::update(std::size_t particles, std::vector<BubbleEventRow>& 
 #endif
 }
 
-}  // namespace mn::app
+}  // namespace mn::runtime

@@ -1,4 +1,4 @@
-#include "Plausibility.h"
+#include "minnaert/runtime/Plausibility.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +13,7 @@
 #include <minnaert/sph/Simulation.h>
 #endif
 
-namespace mn::app {
+namespace mn::runtime {
 
 #if MN_HAVE_SPH
 Plausibility::Plausibility(const sph::Simulation& sim) {
@@ -129,4 +129,4 @@ nlohmann::json Plausibility::json() const {
     return j;
 }
 
-}  // namespace mn::app
+}  // namespace mn::runtime

@@ -31,7 +31,7 @@ namespace mn {
 class ConfigReader;
 }
 
-namespace mn::app {
+namespace mn::runtime {
 
 struct ModuleConfigs {
 #if MN_HAVE_SPH
@@ -65,4 +65,4 @@ std::vector<std::string> sectionsOfMissingModules(const nlohmann::json& scene);
 // Names of the modules built into this binary ("sph", "render", ...).
 std::vector<std::string> builtModules();
 
-}  // namespace mn::app
+}  // namespace mn::runtime

@@ -1,8 +1,8 @@
-#include "RunConfig.h"
+#include "minnaert/runtime/RunConfig.h"
 
 #include <minnaert/engine/Config.h>
 
-namespace mn::app {
+namespace mn::runtime {
 
 RunConfig readRunConfig(ConfigReader& scene, const std::string& fileStem) {
     RunConfig c;
@@ -39,4 +39,4 @@ RunConfig readRunConfig(ConfigReader& scene, const std::string& fileStem) {
     return c;
 }
 
-}  // namespace mn::app
+}  // namespace mn::runtime

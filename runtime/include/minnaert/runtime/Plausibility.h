@@ -23,7 +23,7 @@ namespace mn::bench {
 class StabilityClassifier;
 }
 
-namespace mn::app {
+namespace mn::runtime {
 
 // Peak density error (max over steps of the liquid's max(rho/rho0 - 1, 0)) above
 // which a run is implausible: a particle at twice the rest density of a liquid.
@@ -56,4 +56,4 @@ private:
     std::uint64_t steps_ = 0;
 };
 
-}  // namespace mn::app
+}  // namespace mn::runtime
