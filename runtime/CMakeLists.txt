@@ -28,6 +28,9 @@ foreach(m sph bubbles acoustics audio surface render)
     target_compile_definitions(minnaert_runtime PUBLIC MN_HAVE_${M}=1)
   endif()
 endforeach()
+if(TARGET minnaert::render AND TARGET minnaert::sph)
+  target_sources(minnaert_runtime PRIVATE src/RenderPrep.cpp)
+endif()
 # The run's stability verdict (Plausibility) uses the sweep bench's classifier,
 # which has no dependency; it is compiled in so that the installed library is
 # whole.

@@ -24,18 +24,21 @@
 #if MN_HAVE_SURFACE && MN_HAVE_SPH
 #include <minnaert/surface/SurfaceModule.h>
 #endif
+#if MN_HAVE_RENDER && MN_HAVE_SPH
+#include "minnaert/runtime/RenderPrep.h"
+#endif
 
 namespace mn::runtime {
 
-SceneRunner::SceneRunner(const Scene& scene, AudioPipeline::Mode audio)
-    : scene_(scene), audioMode_(audio) {
+SceneRunner::SceneRunner(const Scene& scene, const RunnerOptions& options)
+    : scene_(scene), audioMode_(options.audio), wantFrames_(options.frames) {
     // Live sound: one core left to the audio thread where it cannot have real-time priority.
-    jobs_ = makeJobSystem(liveWorkerPolicy(scene_, audio == AudioPipeline::Mode::Live).workers);
+    jobs_ = makeJobSystem(liveWorkerPolicy(scene_, options.audio == AudioPipeline::Mode::Live).workers);
     build();
 }
 
-SceneRunner::SceneRunner(const Scene& scene, AudioPipeline& sound)
-    : scene_(scene), audioMode_(sound.mode()), sound_(&sound) {
+SceneRunner::SceneRunner(const Scene& scene, AudioPipeline& sound, bool frames)
+    : scene_(scene), audioMode_(sound.mode()), wantFrames_(frames), sound_(&sound) {
     jobs_ = makeJobSystem(liveWorkerPolicy(scene_, sound.mode() == AudioPipeline::Mode::Live).workers);
     build();
 }
@@ -48,6 +51,7 @@ void SceneRunner::build() {
     if (sound_) sound_->attach(nullptr);  // its voice module goes with the engine
     bubbles_.reset();
     surface_ = nullptr;
+    frames_ = nullptr;
 #if MN_HAVE_SPH
     twoPhaseModule_ = nullptr;
     sphModule_ = nullptr;
@@ -91,6 +95,10 @@ void SceneRunner::build() {
 #endif
 #if MN_HAVE_SURFACE && MN_HAVE_SPH
         if (scene_.modules.surface.enabled) addSurface();
+#endif
+#if MN_HAVE_RENDER && MN_HAVE_SPH
+        // Frame system render.prepare, after the surface and the bubbles (what it draws).
+        if (wantFrames_) frames_ = &engine_->emplaceModule<RenderPrepModule>(scene_, *sim_, surface_, bubbleModule);
 #endif
         engine_->build();
 #if MN_HAVE_SPH

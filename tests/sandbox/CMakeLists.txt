@@ -15,6 +15,7 @@ mn_add_test(test_sandbox
     test_runs.cpp
     test_graph_doc.cpp
     test_access_scenes.cpp
+    test_render_prep.cpp
     test_behaviour.cpp
     test_audio_pipeline.cpp
     test_bad_input.cpp

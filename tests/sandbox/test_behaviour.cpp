@@ -232,7 +232,7 @@ TEST_CASE("a resting pool's surface is smooth: the normals within 3 degrees of t
     for (const char* name : {"default", "drop_into_pool"}) {
         Scene scene = load(name);
         scene.modules.sph.drops.clear();
-        SceneRunner runner(scene, AudioPipeline::Mode::None);
+        SceneRunner runner(scene, {.audio = AudioPipeline::Mode::None, .frames = true});
         FrameBuilder frame(scene);
         while (runner.time() < 1.0 - 1e-9) runner.advanceFrame();
         const double smooth = restingSurfaceAngle(

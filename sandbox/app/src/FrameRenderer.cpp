@@ -34,7 +34,6 @@ public:
         using Clock = std::chrono::steady_clock;
         auto ms = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
         context_.makeCurrent();
-        const auto t0 = Clock::now();
         const render::FrameInput& in =
             builder_.build(runner, config_.view, config_.particleColor, config_.drawBubbles);
         const auto t1 = Clock::now();
@@ -61,14 +60,17 @@ public:
             cost_.add("surface.merge", s.mergeMs);
             cost_.add("surface.smooth", s.smoothMs);
         }
-        cost_.add("spray", builder_.takeSprayMs());
-        cost_.add("build", std::max(0.0, ms(t0, t1) - builder_.lastSurfaceInBuildMs() - builder_.lastBuildSprayMs()));
+        cost_.add("spray", builder_.takeSprayMs(runner));
+        // render.prepare (in the frame graph, or in build() for a state it did not prepare).
+        cost_.add("build", builder_.lastPrepareMs());
         cost_.add("render", ms(t1, t2));
         cost_.add("capture", ms(t2, t3));
         cost_.add("png", ms(t3, t4));
         cost_.endFrame();
     }
-    void advance(SceneRunner& runner) override { builder_.advanceSpray(runner); }
+    void beforeFrame(SceneRunner& runner, bool picture) override {
+        builder_.request(runner, config_.view, config_.particleColor, config_.drawBubbles, picture);
+    }
     std::size_t diffuseParticles() const override { return builder_.diffuseParticles(); }
     const FrameCost& cost() const override { return cost_; }
 

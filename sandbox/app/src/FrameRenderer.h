@@ -1,7 +1,8 @@
 #pragma once
 // Pictures of a running scene through the render module: the headless
 // context (SDL offscreen + Mesa) for PNG frames, and drawing into a window.
-// Builds the render module's FrameInput from the runner's data each frame.
+// The picture's CPU side comes from the runtime's frame system render.prepare
+// (FrameBuilder); this draws it, reads it back and writes the PNG on the GL thread.
 #include <memory>
 #include <string>
 
@@ -26,14 +27,14 @@ public:
     static std::unique_ptr<FrameRenderer> createHeadless(const Scene& scene, std::string* why);
     // Renders the runner's current state and writes a PNG (throws OutputError).
     virtual void renderAndSave(SceneRunner& runner, const std::string& pngPath) = 0;
-    // Called after every frame of the run: steps what the pictures carry from frame to frame
-    // (the diffuse spray), so it follows the liquid between the saved pictures.
-    virtual void advance(SceneRunner& runner) = 0;
+    // Called before every frame of the run (SceneRunner::advanceFrame): whether that frame's
+    // render.prepare builds a picture (one renderAndSave draws after it).
+    virtual void beforeFrame(SceneRunner& runner, bool picture) = 0;
     // Diffuse spray, foam and bubble particles alive (surface.spray).
     virtual std::size_t diffuseParticles() const = 0;
     // Per-frame cost of the frames so far, by stage: surface (and its stages), spray (its steps
-    // since the last picture), build (the
-    // rest of the frame's input), render, capture (pixels read back), png.
+    // since the last picture), build (render.prepare: the rest of the frame's input), render,
+    // capture (pixels read back), png.
     virtual const FrameCost& cost() const = 0;
 };
 

@@ -72,8 +72,10 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
 
     std::unique_ptr<SceneRunner> runner;
     try {
+        // Frames asked for: render.prepare builds the pictures' CPU side in the frame graph.
         runner = std::make_unique<SceneRunner>(
-            scene, oc.wav ? AudioPipeline::Mode::Offline : AudioPipeline::Mode::None);
+            scene, RunnerOptions{.audio = oc.wav ? AudioPipeline::Mode::Offline : AudioPipeline::Mode::None,
+                                 .frames = oc.framesEvery > 0});
     } catch (const ConfigError& e) {
         std::cerr << "minnaert-sandbox: " << e.what() << '\n';
         return kExitBadInput;
@@ -199,6 +201,8 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
                 st.exitCode = kExitInterrupted;
                 break;
             }
+            const std::uint64_t done = f + 1;
+            if (renderer) renderer->beforeFrame(*runner, done % pngEvery == 0);
             const auto s0 = Clock::now();
             try {
                 runner->advanceFrame();
@@ -230,8 +234,6 @@ int runHeadless(const Scene& scene, const AppOptions& options) {
                 csv->flush();
             }
             if (traceFile && !traceFile->drain()) throw OutputError(traceFile->error());  // also after the frame systems
-            const std::uint64_t done = f + 1;
-            if (renderer && done % pngEvery != 0) renderer->advance(*runner);
             if (renderer && done % pngEvery == 0) writePngFrame();
             if (pvd && done % snapEvery == 0) writeSnapshot();
             st.outputWall += seconds(Clock::now() - s1);

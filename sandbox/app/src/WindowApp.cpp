@@ -117,7 +117,7 @@ private:
         const render::RenderTarget t = context_->target();
         camera_ = builder_->initialCamera(float(t.width) / float(std::max(t.height, 1)));
         if (!runner_)
-            runner_ = std::make_unique<SceneRunner>(scene_, AudioPipeline::Mode::Live);
+            runner_ = std::make_unique<SceneRunner>(scene_, RunnerOptions{.audio = AudioPipeline::Mode::Live, .frames = true});
         else
             runner_->reset(scene_);
         uiFromScene(ui_, scene_);
@@ -253,10 +253,9 @@ private:
 
             const auto t0 = Clock::now();
             const double simBefore = runner_->time();
-#if MN_HAVE_SURFACE && MN_HAVE_SPH
-            // Every frame is drawn: the surface comes out of the engine's frame systems.
-            if (runner_->surface()) runner_->surface()->setMeshWanted(ui_.view != int(render::ViewMode::Particles));
-#endif
+            // Every frame is drawn: render.prepare builds it in the engine's frame graph.
+            builder_->request(*runner_, render::ViewMode(ui_.view), render::ParticleColoring(ui_.coloring),
+                              ui_.showBubbles);
             try {
                 if (ui_.playing) {
                     moveContainer(runner_->frameDt());
@@ -297,7 +296,7 @@ private:
             ui_.frameMs = std::chrono::duration<double, std::milli>(t1 - t0).count();
             ui_.renderMs = std::chrono::duration<double, std::milli>(t2 - t1).count();
             ui_.surfaceMs = builder_->lastSurfaceMs();
-            ui_.sprayMs = builder_->takeSprayMs();
+            ui_.sprayMs = builder_->takeSprayMs(*runner_);
             ui_.sprayParticles = builder_->diffuseParticles();
             ui_.bubblesMs = runner_->bubbles() ? runner_->bubbles()->lastMs() : 0;
             fpsAccum += std::chrono::duration<double>(now - last).count();

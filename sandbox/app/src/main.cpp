@@ -46,7 +46,8 @@ int listScenes() {
 // The engine's two job graphs for this scene, as built from the modules'
 // declared reads and writes (docs/ARCHITECTURE.md shows the default scene's).
 static int printGraphs(const Scene& scene, const std::string& format) {
-    SceneRunner runner(scene, AudioPipeline::Mode::Offline);  // as a headless run wires it
+    // As a headless run wires it (render.prepare when it saves pictures).
+    SceneRunner runner(scene, {.audio = AudioPipeline::Mode::Offline, .frames = scene.run.output.framesEvery > 0});
     const bool dot = format == "dot";
     for (auto [name, graph] : {std::pair{"step", &runner.engine().stepGraph()},
                                std::pair{"frame", &runner.engine().frameGraph()}}) {

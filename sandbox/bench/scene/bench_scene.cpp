@@ -67,7 +67,9 @@ Row run(const std::string& file, const std::string& solver, bool liquidOnly, boo
     r.scene = std::filesystem::path(file).stem().string() + (liquidOnly ? " (liquid only)" : "");
     r.solver = scene.modules.sph.solver.method;
     r.config = full ? "bubbles+sound+surface" : "simulation";
-    SceneRunner runner(scene, full ? AudioPipeline::Mode::Offline : AudioPipeline::Mode::None);
+    // The picture's preparation (with the surface) runs after each frame, on this thread, timed as
+    // "surf ms": render.prepare is registered but never asked for a frame.
+    SceneRunner runner(scene, {.audio = full ? AudioPipeline::Mode::Offline : AudioPipeline::Mode::None, .frames = full});
     std::unique_ptr<FrameBuilder> frame;
     if (full) frame = std::make_unique<FrameBuilder>(scene);
     std::vector<float> sound;

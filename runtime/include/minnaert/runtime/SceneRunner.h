@@ -1,15 +1,21 @@
 #pragma once
-// Owns one running scene: the job system, the engine with the modules wired
-// through it, the bubble and sound pipelines, and what the app reads after
-// each frame (particle snapshot, bubble events, metrics). Thin glue: the
-// physics lives in the modules.
+// The runtime's entry point: one running scene. It owns the job system, the
+// engine with every module the scene switches on (sph, two-phase air, bubbles,
+// audio.voices, surface, and render.prepare when frames are asked for), the
+// sound pipeline, and what a host reads after each frame (particle snapshot,
+// bubble events, counts). Thin glue: the physics lives in the modules.
+//
+//   mn::runtime::Scene scene = mn::runtime::loadScene("scenes/default.json");
+//   mn::runtime::SceneRunner runner(scene, {.audio = mn::runtime::AudioPipeline::Mode::Offline});
+//   for (int f = 0; f < 10; ++f) runner.advanceFrame();
 //
 // One frame: adaptive SPH steps through Engine::step until the frame's end
 // time (dt from SphModule::nextTimeStep), then Engine::frame: the frame
-// systems, bubbles (cluster -> track -> sub-grid -> acoustics -> events) and
-// audio.voices (the events' voices into the audio stream's ring). The audio pipeline's thread (the
-// offline renderer or the live callback) records its lane "audio" into the
-// engine's trace when the scene traces.
+// systems, bubbles (cluster -> track -> sub-grid -> acoustics -> events),
+// audio.voices (the events' voices into the audio stream's ring), surface.*
+// and render.prepare. The audio pipeline's thread (the offline renderer or the
+// live callback) records its lane "audio" into the engine's trace when the
+// scene traces.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -48,6 +54,7 @@ class SurfaceModule;
 
 namespace mn::runtime {
 
+class RenderPrepModule;
 
 // The simulation failed (NaN/Inf, a particle lost, a module error): exit 3.
 class SimulationError : public std::runtime_error {
@@ -55,14 +62,21 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+struct RunnerOptions {
+    AudioPipeline::Mode audio = AudioPipeline::Mode::Offline;
+    // Register render.prepare (RenderPrepModule): the host draws pictures of the run.
+    bool frames = false;
+};
+
 class SceneRunner {
 public:
     // Builds the engine and modules for the scene (ConfigError for settings
     // the modules reject, SimulationError for a set-up that fails).
-    SceneRunner(const Scene& scene, AudioPipeline::Mode audio);
+    SceneRunner(const Scene& scene, const RunnerOptions& options);
+    SceneRunner(const Scene& scene, AudioPipeline::Mode audio) : SceneRunner(scene, RunnerOptions{.audio = audio}) {}
     // The same, with the voices going to a pipeline of the caller's that outlives the
     // runner's resets (the loaded audio benchmark's live output).
-    SceneRunner(const Scene& scene, AudioPipeline& sound);
+    SceneRunner(const Scene& scene, AudioPipeline& sound, bool frames = false);
     ~SceneRunner();
     SceneRunner(const SceneRunner&) = delete;
     SceneRunner& operator=(const SceneRunner&) = delete;
@@ -114,6 +128,9 @@ public:
     // The surface module's frame systems (surface.extract, surface.spray), null when the
     // scene has no surface; a host that draws asks it for the mesh and the spray.
     surface::SurfaceModule* surface() { return surface_; }
+    // The frame system render.prepare (the CPU side of a picture), null unless frames were
+    // asked for (RunnerOptions::frames) and the render module is built.
+    RenderPrepModule* frames() { return frames_; }
 
 private:
     void build();
@@ -122,6 +139,7 @@ private:
     void stepOnce(float dt);  // one engine step (SPH systems, then twophase.afterStep)
     Scene scene_;
     AudioPipeline::Mode audioMode_;
+    bool wantFrames_ = false;
     std::unique_ptr<JobSystem> jobs_;
     std::unique_ptr<Engine> engine_;
     std::unique_ptr<AudioPipeline> audio_;  // owned (null with an external pipeline)
@@ -133,6 +151,7 @@ private:
     sph::twophase::TwoPhaseModule* twoPhaseModule_ = nullptr;
 #endif
     surface::SurfaceModule* surface_ = nullptr;
+    RenderPrepModule* frames_ = nullptr;
     std::unique_ptr<Plausibility> plausibility_;
     std::function<void()> stepHook_;
     std::vector<BubbleEventRow> frameEvents_;
