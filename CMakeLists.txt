@@ -43,8 +43,14 @@ foreach(m IN LISTS MN_MODULES)
 endforeach()
 
 # The scene-to-engine wiring (scene files, the runner, render preparation): above
-# the modules, below the sandbox; installed for engines that embed Minnaert.
-add_subdirectory(runtime)
+# the modules, below the sandbox; installed for engines that embed Minnaert. It
+# needs the sph module; the other modules are optional.
+option(MN_BUILD_RUNTIME "Build the runtime library (needs the sph module)" ON)
+if(MN_BUILD_RUNTIME AND TARGET minnaert_sph)
+  add_subdirectory(runtime)
+elseif(MN_BUILD_RUNTIME)
+  message(STATUS "minnaert runtime: not built (needs the sph module)")
+endif()
 
 if(MN_BUILD_SANDBOX)
   add_subdirectory(sandbox)

@@ -14,6 +14,8 @@ endforeach()
 option(MN_BUILD_APP "Build the sandbox app (needs the modules)" ON)
 if(MN_BUILD_APP AND NOT TARGET minnaert_audio)
   message(STATUS "minnaert-sandbox: not built (needs the audio module for sound.wav)")
+elseif(MN_BUILD_APP AND NOT TARGET minnaert_runtime)
+  message(STATUS "minnaert-sandbox: not built (needs the runtime library: the sph module, MN_BUILD_RUNTIME)")
 elseif(MN_BUILD_APP AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
   add_subdirectory(app)
   # bench_scene runs scenes as the app does (it links the app's core library).

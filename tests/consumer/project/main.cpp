@@ -7,8 +7,10 @@
 
 #include <minnaert/engine/Engine.h>
 #include <minnaert/engine/Ring.h>
+#if MN_CONSUMER_RUNTIME
 #include <minnaert/runtime/Scene.h>
 #include <minnaert/runtime/SceneRunner.h>
+#endif
 
 namespace {
 
@@ -34,6 +36,7 @@ int engineAlone() {
     return (c.runs == 3 && v == 7) ? 0 : 1;
 }
 
+#if MN_CONSUMER_RUNTIME
 // Embedding: load a scene, let the runtime wire every module it switches on, step frames.
 int sceneFrames(const char* path) {
     mn::runtime::SceneOverrides overrides;
@@ -67,6 +70,8 @@ int sceneFrames(const char* path) {
     return (timeOk && soundOk && liquidAfter == liquid && bad == 0 && snap.size() == runner.particleCount()) ? 0 : 1;
 }
 
+#endif
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -75,6 +80,7 @@ int main(int argc, char** argv) {
         return 2;
     }
     if (engineAlone() != 0) return 1;
+#if MN_CONSUMER_RUNTIME
     try {
         if (sceneFrames(argv[1]) != 0) return 1;
         std::printf("consumer: all checks passed\n");
@@ -83,4 +89,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "consumer: %s\n", e.what());
         return 1;
     }
+#else
+    std::printf("consumer: all checks passed (no runtime in this package)\n");
+    return 0;
+#endif
 }

@@ -24,7 +24,7 @@ struct ParticleEstimate {
     double total() const { return liquidParticles + airParticles + boundaryParticles; }
 };
 
-// Measured (issue 21): resting_tank at 5 mm (180k liquid, ~66k boundary particles)
+// Measured: resting_tank at 5 mm (180k liquid, ~66k boundary particles)
 // peaked at 299 MiB resident against 19 MiB for the same scene at 2 cm; the old
 // figures (640 B and 160 B, one boundary layer) were 2.4 x low.
 inline constexpr double kBytesPerFluidParticle = 1600;    // columns, neighbours (~40 x 8 B), sort scratch, other modules
