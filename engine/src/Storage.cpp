@@ -13,6 +13,7 @@ std::vector<std::string> Table::columnNames() const {
 std::size_t Table::add(std::size_t n, std::vector<Entity>* created) {
     if (access::checking()) access::checkStructure(name_, "add rows");
     const std::size_t first = rows_;
+    if (n > 0) ++rowsVersion_;
     for (auto& c : columns_) c->bytes.resize((rows_ + n) * c->elemSize, std::byte{0});
     for (std::size_t k = 0; k < n; ++k) {
         std::uint32_t slot;
@@ -52,6 +53,7 @@ void Table::removeRow(std::size_t row) {
     if (row >= rows_)
         throw StorageError("table '" + name_ + "': row " + std::to_string(row) + " out of range");
     const std::size_t last = rows_ - 1;
+    ++rowsVersion_;
     for (auto& c : columns_) {
         if (row != last)
             std::memcpy(c->bytes.data() + row * c->elemSize, c->bytes.data() + last * c->elemSize,
@@ -106,6 +108,7 @@ void Table::permute(std::span<const std::uint32_t> newToOld) {
         slotToRow_[ents[i].index] = static_cast<std::uint32_t>(i);
     }
     rowToEntity_.swap(ents);
+    ++rowsVersion_;
 }
 
 Table& World::addTable(const std::string& name) {

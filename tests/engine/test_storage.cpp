@@ -55,6 +55,33 @@ TEST_CASE("storage: add, swap-remove and permute keep every column's rows togeth
     CHECK(std::all_of(late.data(), late.data() + late.size(), [](float v) { return v == 0.0f; }));
 }
 
+TEST_CASE("storage: the rows version changes with adds, removals and permutations only") {
+    Table t("particles");
+    auto x = t.addColumn<float>("x");
+    const std::uint64_t v0 = t.rowsVersion();
+    t.add(0);
+    CHECK(t.rowsVersion() == v0);  // nothing added
+    t.add(3);
+    const std::uint64_t v1 = t.rowsVersion();
+    CHECK(v1 != v0);
+    x[1] = 2.0f;  // a column write keeps the rows
+    t.reserve(100);
+    t.addColumn<float>("y");
+    CHECK(t.rowsVersion() == v1);
+    t.removeRow(0);
+    const std::uint64_t v2 = t.rowsVersion();
+    CHECK(v2 != v1);
+    const std::vector<std::uint32_t> swap{1, 0};
+    t.permute(swap);
+    CHECK(t.rowsVersion() != v2);
+    // One row added and one removed: the same size, another version.
+    const std::uint64_t v3 = t.rowsVersion();
+    t.add(1);
+    t.removeRow(0);
+    CHECK(t.size() == 2);
+    CHECK(t.rowsVersion() != v3);
+}
+
 TEST_CASE("storage: a freed slot is reused with a new generation") {
     Table t("bubbles");
     t.addColumn<float>("radius");

@@ -105,6 +105,9 @@ public:
     // Reorders every column: new row i takes old row newToOld[i]. Must be a
     // permutation of [0, size()); throws otherwise.
     void permute(std::span<const std::uint32_t> newToOld);
+    // Changes whenever rows are added, removed or reordered (never for column writes): a
+    // structure that maps rows (a neighbour grid's indices) is valid while it is unchanged.
+    std::uint64_t rowsVersion() const { return rowsVersion_; }
 
     bool alive(Entity e) const;
     std::size_t rowOf(Entity e) const;  // throws for a dead entity
@@ -133,6 +136,7 @@ private:
     std::vector<std::unique_ptr<ColumnData>> columns_;
     std::unordered_map<std::string, std::uint32_t> byName_;
     std::size_t rows_ = 0;
+    std::uint64_t rowsVersion_ = 0;
     std::vector<Entity> rowToEntity_;          // row -> entity
     std::vector<std::uint32_t> slotToRow_;     // entity.index -> row (~0u when free)
     std::vector<std::uint32_t> generations_;   // entity.index -> generation
