@@ -371,6 +371,18 @@ void Simulation::stageGrid(JobSystem& jobs) {
     } const P{cols_.position.size(), cols_.position.data(), cols_.phase.data()};  // what sph.grid reads
     if (!gridFresh_) grid_.build(jobs, std::span<const Vec3f>(P.position, P.count), kernels_.supportRadius);
     gridFresh_ = false;
+    if (published_) {
+        PointGridView& v = *published_;
+        v.table = table_;
+        v.cellSize = grid_.cellSize();
+        v.origin = grid_.origin();
+        v.dims = {grid_.dims().x, grid_.dims().y, grid_.dims().z};
+        v.cellBegin = grid_.cellOffsets();
+        v.sortedRows = grid_.sortedIndices();
+        v.builtPositions = grid_.sortedPositions();
+        v.rowsVersion = table_->rowsVersion();
+        v.step = steps_;
+    }
     buildFluidNeighbours(jobs, grid_, P.phase, config_.phases, kernels_.supportRadius, fluidNb_);
     if (fluidNb_.overflow > 0) {
         std::ostringstream s;

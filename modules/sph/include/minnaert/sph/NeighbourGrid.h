@@ -1,7 +1,10 @@
 #pragma once
-// Uniform neighbour grid (thesis 3.1.3). Used by the SPH solvers only: the
-// bubbles module builds its own CellGrid (same layout) and surface extraction
-// its own grid over the same positions.
+// Uniform neighbour grid (thesis 3.1.3). The SPH step builds it (sph.grid) and
+// publishes it as the world resource "sph.grid" (a mn::PointGridView, PointGrid.h):
+// surface extraction's field reads it in the frame. The bubbles module builds its
+// own CellGrid (same layout, a lattice fixed in the world, the frame's end
+// positions: BubbleClusterer.h, docs/BUBBLES.md); the spray bins the liquid
+// particles itself (DiffuseParticles.h).
 //
 // Layout: cubic cells of edge `cellSize` (the SPH module uses the support
 // radius h) covering the bounding box of the points, padded by one cell on
@@ -92,6 +95,8 @@ public:
     // Range of sorted positions [begin, end) of one cell.
     std::uint32_t cellBegin(std::uint32_t cell) const { return cellBegin_[cell]; }
     std::uint32_t cellEnd(std::uint32_t cell) const { return cellBegin_[cell + 1]; }
+    // All cells' ranges: cellCount() + 1 offsets (cell c is [offsets[c], offsets[c + 1])).
+    std::span<const std::uint32_t> cellOffsets() const { return cellBegin_; }
     // Point indices of one cell (by ascending x, ties by index).
     std::span<const std::uint32_t> cellPoints(std::uint32_t cell) const {
         return {sorted_.data() + cellBegin_[cell], sorted_.data() + cellBegin_[cell + 1]};

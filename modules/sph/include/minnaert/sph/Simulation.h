@@ -33,6 +33,7 @@
 #include "minnaert/sph/Diagnostics.h"
 #include "minnaert/sph/Force.h"
 #include "minnaert/sph/Kernels.h"
+#include "minnaert/engine/PointGrid.h"
 #include "minnaert/sph/NeighbourGrid.h"
 #include "minnaert/sph/NeighbourLists.h"
 #include "minnaert/sph/Particles.h"
@@ -127,6 +128,10 @@ public:
     float supportRadius() const { return kernels_.supportRadius; }
     Container& container() { return container_; }
     const NeighbourGrid& grid() const { return grid_; }
+    // Keeps *view describing grid() (this step's, with the step count and the table's
+    // rowsVersion at its build) from the next sph.grid stage on, for readers outside the
+    // step (SphModule publishes it as the world resource "sph.grid"). Null: none.
+    void publishGrid(PointGridView* view) { published_ = view; }
     const NeighbourLists& neighbours() const { return fluidNb_; }
     const NeighbourLists& boundaryNeighbours() const { return boundaryNb_; }
     PressureSolver& solver() { return *solver_; }
@@ -155,6 +160,7 @@ private:
     Kernels kernels_;
     Container container_;
     NeighbourGrid grid_;
+    PointGridView* published_ = nullptr;  // publishGrid
     NeighbourLists fluidNb_, boundaryNb_;
     std::vector<Vec3f> localScratch_;
     std::unique_ptr<PressureSolver> solver_;
