@@ -19,6 +19,7 @@ mn_add_test(test_sandbox
     test_audio_pipeline.cpp
     test_bad_input.cpp
     test_audio_load.cpp
+    test_surface_grid.cpp
   LIBS mn_sandbox_core PkgConfig::MN_TEST_SNDFILE PkgConfig::MN_TEST_STB
   LABELS sandbox)
 add_dependencies(test_sandbox minnaert-sandbox)

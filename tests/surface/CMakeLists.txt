@@ -7,6 +7,7 @@ mn_add_test(test_surface
     MeshExportTest.cpp
     MeshSmoothingTest.cpp
     SurfaceModuleTest.cpp
+    GridFieldTest.cpp
   LIBS minnaert::surface
   LABELS surface)
 # the case-table test reads the module's private table header

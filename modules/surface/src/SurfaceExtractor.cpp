@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -156,33 +157,65 @@ void SurfaceExtractor::extract(JobSystem& jobs, const Particles& particles, Mesh
     const float limit = (static_cast<float>(detail::kLatticeLimit) - 4.0f * static_cast<float>(B)) * c;
 
     // 1. bin liquid particles into blocks and their sub-cells, ascending by block key, then
-    // sub-cell, then index (a stable counting sort over fixed chunks: the same order for
-    // any thread count).
+    // sub-cell, then index (a stable counting sort over fixed chunks of the particles: the
+    // same order for any thread count). With a current grid (Particles::grid) the particles
+    // are instead read in the grid's order (its sorted positions, the current positions
+    // gathered there), and only the sub-cells' counts are kept (the smoothing weights):
+    // the field then reads the grid's cells (3.).
     constexpr std::uint64_t kNone = ~std::uint64_t(0);
+    const PointGridView* grid = particles.grid;
+    const bool viaGrid = grid != nullptr && grid->current() && grid->sortedRows.size() == n &&
+                         grid->builtPositions.size() == n && grid->cellCount() > 0;
     keys_.resize(n);
     const std::size_t chunk = 4096, chunks = (n + chunk - 1) / chunk;
     std::vector<std::size_t>& firstBad = firstBad_;
     firstBad.assign(chunks, n);
+    if (viaGrid) {
+        sortedPositions_.resize(n);
+        sortedWeights_.resize(n);
+        chunkMotion_.assign(chunks, 0.0f);
+    }
+    // Slot k of the binning order: particle k, or the grid's sorted position k.
+    const std::uint32_t* order = viaGrid ? grid->sortedRows.data() : nullptr;
     jobs.parallelFor("surface.bin.keys", chunks, 1, [&](IndexRange r, unsigned) {
-        for (std::size_t q = r.begin; q < r.end; ++q)
-            for (std::size_t j = q * chunk; j < std::min(n, (q + 1) * chunk); ++j) {
+        for (std::size_t q = r.begin; q < r.end; ++q) {
+            float motion2 = 0;
+            for (std::size_t k = q * chunk; k < std::min(n, (q + 1) * chunk); ++k) {
+                const std::size_t j = order ? order[k] : k;
                 float w = particles.weights.empty() ? 1.0f : particles.weights[j];
                 if (!particles.liquid.empty() && particles.liquid[j] == 0) w = 0;
-                keys_[j] = kNone;
-                if (!(w > 0)) continue;
+                keys_[k] = kNone;
                 const Vec3f p = particles.positions[j];
+                if (order) {
+                    sortedPositions_[k] = p;
+                    sortedWeights_[k] = 0;
+                }
+                if (!(w > 0)) continue;
                 if (!(std::abs(p.x) < limit && std::abs(p.y) < limit && std::abs(p.z) < limit)) {
                     firstBad[q] = std::min(firstBad[q], j);
                     continue;
                 }
-                keys_[j] = blockKey(floorDiv(p.x, blockWidth), floorDiv(p.y, blockWidth), floorDiv(p.z, blockWidth));
+                keys_[k] = blockKey(floorDiv(p.x, blockWidth), floorDiv(p.y, blockWidth), floorDiv(p.z, blockWidth));
+                if (order) {
+                    sortedWeights_[k] = w * factor;
+                    motion2 = std::max(motion2, lengthSquared(p - grid->builtPositions[k]));
+                }
             }
+            if (order) chunkMotion_[q] = motion2;
+        }
     });
-    for (const std::size_t j : firstBad)
-        if (j < n)
-            throw std::invalid_argument("surface: particle " + std::to_string(j) +
+    {
+        std::size_t bad = n;
+        for (const std::size_t j : firstBad) bad = std::min(bad, j);
+        if (bad < n)
+            throw std::invalid_argument("surface: particle " + std::to_string(bad) +
                                         " is not finite or too far from the origin for cellSize " +
                                         std::to_string(c) + " m");
+    }
+    float motion = 0;
+    for (const float m2 : chunkMotion_) motion = std::max(motion, m2);
+    motion = viaGrid ? std::sqrt(motion) : 0.0f;
+    const Vec3f* binned = viaGrid ? sortedPositions_.data() : particles.positions.data();
     // Occupied blocks: the keys where the key changes along the particles (neighbours in
     // memory are mostly neighbours in space), sorted and made unique.
     blockKeys_.clear();
@@ -208,11 +241,16 @@ void SurfaceExtractor::extract(JobSystem& jobs, const Particles& particles, Mesh
     jobs.parallelFor("surface.bin.count", sortChunks, 1, [&](IndexRange r, unsigned) {
         for (std::size_t q = r.begin; q < r.end; ++q) {
             std::uint32_t* count = chunkCounts_.data() + q * buckets;
+            std::uint64_t lastKey = kNone;
+            std::size_t blk = 0;
             for (std::size_t j = q * sortChunk; j < std::min(n, (q + 1) * sortChunk); ++j) {
                 if (keys_[j] == kNone) continue;
-                const auto at = std::lower_bound(blockKeys_.begin(), blockKeys_.end(), keys_[j]);
-                const std::size_t blk = static_cast<std::size_t>(at - blockKeys_.begin());
-                const std::uint32_t sub = subCellOf(particles.positions[j], blockOf(keys_[j]), blockWidth, invSub, K);
+                if (keys_[j] != lastKey) {
+                    lastKey = keys_[j];
+                    blk = static_cast<std::size_t>(std::lower_bound(blockKeys_.begin(), blockKeys_.end(), lastKey) -
+                                                   blockKeys_.begin());
+                }
+                const std::uint32_t sub = subCellOf(binned[j], blockOf(keys_[j]), blockWidth, invSub, K);
                 const std::uint32_t bucket = static_cast<std::uint32_t>(blk * cellsPerBlock + sub);
                 bucketOf_[j] = bucket;
                 ++count[bucket];
@@ -234,34 +272,54 @@ void SurfaceExtractor::extract(JobSystem& jobs, const Particles& particles, Mesh
     blockBegin_.resize(nb + 1);
     for (std::size_t blk = 0; blk <= nb; ++blk) blockBegin_[blk] = subBegin_[blk * cellsPerBlock];
     const std::size_t liquidCount = total;
-    sortedPositions_.resize(liquidCount);
-    sortedWeights_.resize(liquidCount);
-    jobs.parallelFor("surface.bin.scatter", sortChunks, 1, [&](IndexRange r, unsigned) {
-        for (std::size_t q = r.begin; q < r.end; ++q) {
-            std::uint32_t* slot = chunkCounts_.data() + q * buckets;
-            for (std::size_t j = q * sortChunk; j < std::min(n, (q + 1) * sortChunk); ++j) {
-                if (keys_[j] == kNone) continue;
-                const std::uint32_t s2 = slot[bucketOf_[j]]++;
-                sortedPositions_[s2] = particles.positions[j];
-                sortedWeights_[s2] = (particles.weights.empty() ? 1.0f : particles.weights[j]) * factor;
+    blockLower_.resize(nb);
+    blockUpper_.resize(nb);
+    if (!viaGrid) {
+        sortedPositions_.resize(liquidCount);
+        sortedWeights_.resize(liquidCount);
+        jobs.parallelFor("surface.bin.scatter", sortChunks, 1, [&](IndexRange r, unsigned) {
+            for (std::size_t q = r.begin; q < r.end; ++q) {
+                std::uint32_t* slot = chunkCounts_.data() + q * buckets;
+                for (std::size_t j = q * sortChunk; j < std::min(n, (q + 1) * sortChunk); ++j) {
+                    if (keys_[j] == kNone) continue;
+                    const std::uint32_t s2 = slot[bucketOf_[j]]++;
+                    sortedPositions_[s2] = particles.positions[j];
+                    sortedWeights_[s2] = (particles.weights.empty() ? 1.0f : particles.weights[j]) * factor;
+                }
+            }
+        });
+        // Particle bounds per occupied block.
+        for (std::size_t b = 0; b < nb; ++b) {
+            Vec3f lo = sortedPositions_[blockBegin_[b]], hi = lo;
+            for (std::uint32_t s = blockBegin_[b]; s < blockBegin_[b + 1]; ++s)
+                for (int k = 0; k < 3; ++k) {
+                    lo[k] = std::min(lo[k], sortedPositions_[s][k]);
+                    hi[k] = std::max(hi[k], sortedPositions_[s][k]);
+                }
+            blockLower_[b] = lo;
+            blockUpper_[b] = hi;
+        }
+    } else {
+        // The same bounds from the particles in the grid's order.
+        constexpr float kBig = std::numeric_limits<float>::max();
+        std::fill(blockLower_.begin(), blockLower_.end(), Vec3f{kBig, kBig, kBig});
+        std::fill(blockUpper_.begin(), blockUpper_.end(), Vec3f{-kBig, -kBig, -kBig});
+        for (std::size_t k = 0; k < n; ++k) {
+            if (keys_[k] == kNone) continue;
+            const std::size_t b = bucketOf_[k] / cellsPerBlock;
+            const Vec3f p = sortedPositions_[k];
+            for (int a = 0; a < 3; ++a) {
+                blockLower_[b][a] = std::min(blockLower_[b][a], p[a]);
+                blockUpper_[b][a] = std::max(blockUpper_[b][a], p[a]);
             }
         }
-    });
+    }
 
     // 2. sampled blocks: closed block boxes within R of an occupied block's particle bounds
     candidateKeys_.clear();
-    blockLower_.resize(blockKeys_.size());
-    blockUpper_.resize(blockKeys_.size());
     const float reach = R + 1e-3f * c;
-    for (std::size_t b = 0; b + 1 < blockBegin_.size(); ++b) {
-        Vec3f lo = sortedPositions_[blockBegin_[b]], hi = lo;
-        for (std::uint32_t s = blockBegin_[b]; s < blockBegin_[b + 1]; ++s)
-            for (int k = 0; k < 3; ++k) {
-                lo[k] = std::min(lo[k], sortedPositions_[s][k]);
-                hi[k] = std::max(hi[k], sortedPositions_[s][k]);
-            }
-        blockLower_[b] = lo;
-        blockUpper_[b] = hi;
+    for (std::size_t b = 0; b < nb; ++b) {
+        const Vec3f lo = blockLower_[b], hi = blockUpper_[b];
         int first[3], last[3];
         for (int k = 0; k < 3; ++k) {
             // block box [b w, (b + 1) w] meets [lo - reach, hi + reach]
@@ -297,6 +355,74 @@ void SurfaceExtractor::extract(JobSystem& jobs, const Particles& particles, Mesh
             for (int i = 0; i < P; ++i) coord[k][i] = static_cast<float>(g0[k] + i) * c;
         const Vec3f boxLo{coord[0][0] - R, coord[1][0] - R, coord[2][0] - R};
         const Vec3f boxHi{coord[0][B] + R, coord[1][B] + R, coord[2][B] + R};
+        // Adds particle s (sortedPositions_, sortedWeights_) to the block's lattice points
+        // within R of it.
+        auto splat = [&](std::uint32_t s) {
+            const Vec3f p = sortedPositions_[s];
+            if (p.x < boxLo.x || p.y < boxLo.y || p.z < boxLo.z || p.x > boxHi.x || p.y > boxHi.y || p.z > boxHi.z)
+                return;
+            const float w = sortedWeights_[s];
+            const float wg = -6.0f * w * invR2;
+            // lattice range of the support, from global coordinates only (so every
+            // block picks the same points), clamped to this block
+            int lo[3], hi[3];
+            for (int k = 0; k < 3; ++k) {
+                lo[k] = std::max(0, ceilToInt((p[k] - R) * invC) - g0[k]);
+                hi[k] = std::min(B, floorToInt((p[k] + R) * invC) - g0[k]);
+            }
+            for (int k = lo[2]; k <= hi[2]; ++k) {
+                const float ddz = coord[2][k] - p.z;
+                for (int j = lo[1]; j <= hi[1]; ++j) {
+                    const float ddy = coord[1][j] - p.y;
+                    const float ryz = ddy * ddy + ddz * ddz;
+                    if (ryz >= R2) continue;
+                    // the row's chord through the support sphere
+                    const float halfChord = std::sqrt(R2 - ryz);
+                    const int iLo = std::max(lo[0], ceilToInt((p.x - halfChord) * invC) - g0[0]);
+                    const int iHi = std::min(hi[0], floorToInt((p.x + halfChord) * invC) - g0[0]);
+                    const std::size_t row = static_cast<std::size_t>(P) * (j + static_cast<std::size_t>(P) * k);
+                    float* __restrict value = out.value + row;
+                    float* __restrict gx = out.gradX + row;
+                    float* __restrict gy = out.gradY + row;
+                    float* __restrict gz = out.gradZ + row;
+                    for (int i = iLo; i <= iHi; ++i) {
+                        const float ddx = coord[0][i] - p.x;
+                        // phi += w V W_poly6 (thesis 3.3 over rho0; Mueller et al. 2003),
+                        // q = 1 - r^2/R^2 clamped at the support's edge (adds zero outside)
+                        const float q = std::max(0.0f, 1.0f - (ddx * ddx + ryz) * invR2);
+                        const float q2 = q * q;
+                        value[i] += w * q2 * q;
+                        // grad phi (thesis 3.22): -6 w q^2 / R^2 (x - x_j)
+                        const float t = wg * q2;
+                        gx[i] += t * ddx;
+                        gy[i] += t * ddy;
+                        gz[i] += t * ddz;
+                    }
+                }
+            }
+        };
+        if (viaGrid) {
+            // The grid's cells that held, at its build, a particle now in the box: the box
+            // widened by the motion since (and a hundredth of a cell against rounding). Rows
+            // of cells along x are one range of sorted positions, visited in ascending order
+            // (z, y, then x), so a lattice point on a shared face sums its contributors in
+            // the same order from both blocks.
+            const float gc = grid->cellSize, invG = 1.0f / gc, margin = motion + 0.01f * gc;
+            int cLo[3], cHi[3];
+            for (int k = 0; k < 3; ++k) {
+                cLo[k] = std::max(0, floorToInt((boxLo[k] - margin - grid->origin[k]) * invG));
+                cHi[k] = std::min(grid->dims[k] - 1, floorToInt((boxHi[k] + margin - grid->origin[k]) * invG));
+                if (cLo[k] > cHi[k]) return;
+            }
+            const std::uint32_t* cellBegin = grid->cellBegin.data();
+            for (int z = cLo[2]; z <= cHi[2]; ++z)
+                for (int y = cLo[1]; y <= cHi[1]; ++y) {
+                    const std::uint32_t end = cellBegin[grid->cellIndex(cHi[0], y, z) + 1];
+                    for (std::uint32_t s = cellBegin[grid->cellIndex(cLo[0], y, z)]; s < end; ++s)
+                        if (sortedWeights_[s] > 0) splat(s);  // liquid only
+                }
+            return;
+        }
         // neighbour blocks in ascending key order: a lattice point on a shared
         // face sums its contributors in the same order in both blocks
         for (int dz = -1; dz <= 1; ++dz)
@@ -327,51 +453,7 @@ void SurfaceExtractor::extract(JobSystem& jobs, const Particles& particles, Mesh
                         for (int qy = sLo[1]; qy <= sHi[1]; ++qy) {
                             const std::size_t rowCell = (static_cast<std::size_t>(qz) * K + qy) * K;
                             // Sub-cells sLo.x .. sHi.x of this row are consecutive in memory.
-                            for (std::uint32_t s = sub0[rowCell + sLo[0]]; s < sub0[rowCell + sHi[0] + 1]; ++s) {
-                                const Vec3f p = sortedPositions_[s];
-                                if (p.x < boxLo.x || p.y < boxLo.y || p.z < boxLo.z || p.x > boxHi.x || p.y > boxHi.y ||
-                                    p.z > boxHi.z)
-                                    continue;
-                                const float w = sortedWeights_[s];
-                                const float wg = -6.0f * w * invR2;
-                                // lattice range of the support, from global coordinates only (so every
-                                // block picks the same points), clamped to this block
-                                int lo[3], hi[3];
-                                for (int k = 0; k < 3; ++k) {
-                                    lo[k] = std::max(0, ceilToInt((p[k] - R) * invC) - g0[k]);
-                                    hi[k] = std::min(B, floorToInt((p[k] + R) * invC) - g0[k]);
-                                }
-                                for (int k = lo[2]; k <= hi[2]; ++k) {
-                                    const float ddz = coord[2][k] - p.z;
-                                    for (int j = lo[1]; j <= hi[1]; ++j) {
-                                        const float ddy = coord[1][j] - p.y;
-                                        const float ryz = ddy * ddy + ddz * ddz;
-                                        if (ryz >= R2) continue;
-                                        // the row's chord through the support sphere
-                                        const float halfChord = std::sqrt(R2 - ryz);
-                                        const int iLo = std::max(lo[0], ceilToInt((p.x - halfChord) * invC) - g0[0]);
-                                        const int iHi = std::min(hi[0], floorToInt((p.x + halfChord) * invC) - g0[0]);
-                                        const std::size_t row = static_cast<std::size_t>(P) * (j + static_cast<std::size_t>(P) * k);
-                                        float* __restrict value = out.value + row;
-                                        float* __restrict gx = out.gradX + row;
-                                        float* __restrict gy = out.gradY + row;
-                                        float* __restrict gz = out.gradZ + row;
-                                        for (int i = iLo; i <= iHi; ++i) {
-                                            const float ddx = coord[0][i] - p.x;
-                                            // phi += w V W_poly6 (thesis 3.3 over rho0; Mueller et al. 2003),
-                                            // q = 1 - r^2/R^2 clamped at the support's edge (adds zero outside)
-                                            const float q = std::max(0.0f, 1.0f - (ddx * ddx + ryz) * invR2);
-                                            const float q2 = q * q;
-                                            value[i] += w * q2 * q;
-                                            // grad phi (thesis 3.22): -6 w q^2 / R^2 (x - x_j)
-                                            const float t = wg * q2;
-                                            gx[i] += t * ddx;
-                                            gy[i] += t * ddy;
-                                            gz[i] += t * ddz;
-                                        }
-                                    }
-                                }
-                            }
+                            for (std::uint32_t s = sub0[rowCell + sLo[0]]; s < sub0[rowCell + sHi[0] + 1]; ++s) splat(s);
                         }
                 }
     };
@@ -410,6 +492,8 @@ void SurfaceExtractor::extract(JobSystem& jobs, const Particles& particles, Mesh
     stats_.sampledPoints = ms.sampledBlocks * static_cast<std::size_t>(P) * P * P;
     stats_.fieldMeshMs = ms.sampleMeshMs;
     stats_.mergeMs = ms.mergeMs;
+    stats_.usedGrid = viaGrid;
+    stats_.gridMotion = motion;
     stats_.totalMs = msSince(t0);
 }
 

@@ -30,11 +30,13 @@ void SurfaceModule::registerWith(Registry& registry) {
     t.addColumn<Vec3f>("velocity");
     t.addColumn<std::uint8_t>("phase");
     table_ = &t;
-    for (const char* r : {"particles", "particles.position", "particles.velocity", "particles.phase", "surface.mesh",
-                          "surface.spray"})
+    world_ = &registry.world();
+    for (const char* r : {"particles", "particles.position", "particles.velocity", "particles.phase", "sph.grid",
+                          "surface.mesh", "surface.spray"})
         registry.declareResource(r);
-    // depends on: the step's integrate (particles.position) and emit (particles).
-    registry.addSystem(Phase::Frame, {"surface.extract", {"particles", "particles.position", "particles.phase"},
+    // depends on: the step's integrate (particles.position) and emit (particles), and the
+    // step's grid (sph.grid, when an sph module publishes one).
+    registry.addSystem(Phase::Frame, {"surface.extract", {"particles", "particles.position", "particles.phase", "sph.grid"},
                                       {"surface.mesh"}, [this](SystemContext& c) {
                                           if (meshWanted_) extract(c.jobs, c.step);
                                       }});
@@ -61,6 +63,11 @@ void SurfaceModule::extract(JobSystem& jobs, std::uint64_t steps) {
     p.positions = x.span();
     p.liquid = meshLiquid_;
     p.smoothingScale = smoothingScale_;
+    // The sph module's grid of this table's rows, when there is one (used while current).
+    if (world_->hasResource("sph.grid")) {
+        const PointGridView& g = world_->resource<PointGridView>("sph.grid");
+        if (g.table == table_) p.grid = &g;
+    }
     extractor_.extract(jobs, p, mesh_);
     meshSteps_ = steps;
     extractMs_ = msSince(t0);

@@ -33,6 +33,7 @@
 
 #include "minnaert/engine/JobSystem.h"
 #include "minnaert/engine/Math.h"
+#include "minnaert/engine/PointGrid.h"
 #include "minnaert/surface/Mesh.h"
 #include "minnaert/surface/MeshSmoothing.h"
 #include "minnaert/surface/SurfaceSettings.h"
@@ -55,6 +56,14 @@ struct Particles {
     // (unsmoothed) normal: e.g. 0 on the free surface next to a container's wall, where
     // smoothing would round the liquid's rim away from the glass. Empty: 1.
     std::function<float(Vec3f position, Vec3f normal)> smoothingScale = {};
+    // Optional: a grid over these positions' rows (the sph module's neighbour grid, world
+    // resource "sph.grid"; engine/PointGrid.h). While it is current (the table's rows
+    // unchanged since its build) the field reads the particles near a block from its cells,
+    // widened by how far the particles have moved since (any cell size: a block's query
+    // spans as many cells as it needs); otherwise, or when null, the extractor uses the
+    // particles' own block order. The two give the same mesh up to the order of the
+    // field's sums (vertices equal within 1e-6 relative, tested).
+    const PointGridView* grid = nullptr;
 };
 
 struct ExtractionStats {
@@ -69,6 +78,8 @@ struct ExtractionStats {
     double mergeMs = 0;               // welding + output
     double smoothMs = 0;              // vertex weights + smoothing + normals (settings.smoothing)
     double totalMs = 0;
+    bool usedGrid = false;            // the field read Particles::grid's cells
+    float gridMotion = 0;             // then: the largest motion of a liquid particle since its build [m]
 };
 
 class SurfaceExtractor {
@@ -103,6 +114,7 @@ private:
     std::vector<std::uint32_t> bucketOf_;     // per particle: its block's index in blockKeys_ K^3 + sub-cell
     std::vector<std::uint32_t> chunkCounts_;  // binning: per chunk and bucket, count then slot
     std::vector<std::size_t> firstBad_;       // binning: per chunk, its first bad particle (n: none)
+    std::vector<float> chunkMotion_;          // grid path: per chunk, the largest squared motion
     std::vector<Vec3f> sortedPositions_;
     std::vector<float> sortedWeights_;
     std::vector<std::uint64_t> blockKeys_;     // occupied, ascending

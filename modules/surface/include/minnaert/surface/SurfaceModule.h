@@ -1,7 +1,10 @@
 #pragma once
 // Surface extraction and the diffuse spray as an engine module. Phase::Frame systems:
-//   surface.extract  reads particles, particles.position, particles.phase; writes surface.mesh
-//                    (in the frames whose mesh a host draws: setMeshWanted)
+//   surface.extract  reads particles, particles.position, particles.phase, sph.grid; writes
+//                    surface.mesh (in the frames whose mesh a host draws: setMeshWanted). The
+//                    field reads the sph module's neighbour grid (world resource "sph.grid",
+//                    PointGrid.h) while the table's rows are those it was built over; without
+//                    it (no sph module, or rows added or removed since) the extractor bins.
 //   surface.spray    reads particles, particles.position, particles.velocity, particles.phase;
 //                    writes surface.spray (every frame once enabled, so that the spray follows
 //                    the liquid between the pictures)
@@ -33,6 +36,7 @@ public:
     void registerWith(Registry& registry) override;
 
     void setSmoothingScale(std::function<float(Vec3f position, Vec3f normal)> f) { smoothingScale_ = std::move(f); }
+    const std::function<float(Vec3f, Vec3f)>& smoothingScale() const { return smoothingScale_; }
     void setInside(std::function<bool(Vec3f)> f) { inside_ = std::move(f); }
     // Extract the mesh in each frame from now on (true) or not.
     void setMeshWanted(bool wanted) { meshWanted_ = wanted; }
@@ -59,6 +63,7 @@ private:
     std::function<float(Vec3f, Vec3f)> smoothingScale_;
     std::function<bool(Vec3f)> inside_;
     Table* table_ = nullptr;  // "particles"
+    World* world_ = nullptr;
     Mesh mesh_;
     std::vector<std::uint8_t> meshLiquid_, sprayLiquid_;  // one each: the two systems may run at once
     bool meshWanted_ = false, sprayEnabled_ = false;
