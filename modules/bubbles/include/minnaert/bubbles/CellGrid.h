@@ -1,11 +1,16 @@
 #pragma once
 // A uniform cell grid for clustering: cubic cells of edge `cellSize` over the
 // bounding box of the points, padded by one cell on every side (so every
-// occupied cell's 6 face neighbours are inside). Same layout and conventions as
+// occupied cell's 6 face neighbours are inside), cell corners at multiples of
+// cellSize (a lattice fixed in the world). Same layout and conventions as
 // mn::sph::NeighbourGrid (cellIndex = x + nx (y + ny z), ascending point indices
-// per cell, occupied cells ascending), kept here so the bubbles module builds
-// and tests without the SPH solver. It is always built from the points
-// (build()); nothing copies the SPH grid in.
+// per cell, occupied cells ascending). It is always built from the points
+// (build()). Why not the SPH step's grid ("sph.grid"): clustering needs each
+// particle's cell at the frame's end, and that grid is of the positions before
+// the frame's last step moved them (a particle that crossed a cell face is in
+// another cell; no widened query recovers membership) and of the rows before the
+// two-phase step added or removed air; its origin follows the particles' lower
+// bound, and its edge is the SPH support, not the bubbles' cellSize (docs/BUBBLES.md).
 //
 // Build: point cells in parallel (engine parallelFor), then a serial counting
 // sort (stable, so each cell's points are ascending: deterministic).
