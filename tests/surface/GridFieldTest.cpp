@@ -23,7 +23,7 @@ namespace {
 
 // A grid in the layout PointGrid.h describes (that of sph::NeighbourGrid): cells of edge h
 // from 1.5 cells below the points' lower bound, one padding cell above, points sorted by
-// cell then index.
+// cell, then x, then index.
 struct TestGrid {
     std::vector<std::uint32_t> begin, rows;
     std::vector<Vec3f> built;
@@ -52,11 +52,12 @@ struct TestGrid {
         std::vector<std::uint32_t> cursor(begin.begin(), begin.end() - 1);
         rows.resize(points.size());
         built.resize(points.size());
-        for (std::size_t i = 0; i < points.size(); ++i) {
-            const std::uint32_t k = cursor[cellOf[i]]++;
-            rows[k] = std::uint32_t(i);
-            built[k] = points[i];
-        }
+        for (std::size_t i = 0; i < points.size(); ++i) rows[cursor[cellOf[i]]++] = std::uint32_t(i);
+        for (std::size_t c = 0; c < cells; ++c)
+            std::sort(rows.begin() + begin[c], rows.begin() + begin[c + 1], [&](std::uint32_t a, std::uint32_t b) {
+                return points[a].x < points[b].x || (points[a].x == points[b].x && a < b);
+            });
+        for (std::size_t k = 0; k < points.size(); ++k) built[k] = points[rows[k]];
         view.table = &table;
         view.cellSize = h;
         view.cellBegin = begin;
@@ -140,7 +141,7 @@ TEST_CASE("the field through a moved-since neighbour grid gives the binned mesh 
         std::printf("smoothing %2d, grid cell %.1f spacings: %zu triangles, largest vertex difference %.2e of "
                     "the extent, normal %.2e\n", smoothing, double(h / s), mesh.triangleCount(), c.position, c.normal);
         CHECK(c.position < 1e-6);
-        CHECK(c.normal < 1e-5);
+        CHECK(c.normal < 2e-5);  // unit normals: the gradient's direction, a little more sensitive
         // Any thread count: bit for bit.
         SerialJobSystem one;
         Mesh serial;

@@ -414,11 +414,21 @@ void SurfaceExtractor::extract(JobSystem& jobs, const Particles& particles, Mesh
                 cHi[k] = std::min(grid->dims[k] - 1, floorToInt((boxHi[k] + margin - grid->origin[k]) * invG));
                 if (cLo[k] > cHi[k]) return;
             }
+            // A row's range is sorted by the x the particles had at the build (NeighbourGrid
+            // sorts each cell by x), so its part within the widened box along x is found
+            // by bisection.
             const std::uint32_t* cellBegin = grid->cellBegin.data();
+            const Vec3f* built = grid->builtPositions.data();
+            const float xLo = boxLo.x - margin, xHi = boxHi.x + margin;
             for (int z = cLo[2]; z <= cHi[2]; ++z)
                 for (int y = cLo[1]; y <= cHi[1]; ++y) {
-                    const std::uint32_t end = cellBegin[grid->cellIndex(cHi[0], y, z) + 1];
-                    for (std::uint32_t s = cellBegin[grid->cellIndex(cLo[0], y, z)]; s < end; ++s)
+                    std::uint32_t first = cellBegin[grid->cellIndex(cLo[0], y, z)];
+                    std::uint32_t last = cellBegin[grid->cellIndex(cHi[0], y, z) + 1];
+                    first = static_cast<std::uint32_t>(
+                        std::partition_point(built + first, built + last, [&](const Vec3f& q) { return q.x < xLo; }) - built);
+                    last = static_cast<std::uint32_t>(
+                        std::partition_point(built + first, built + last, [&](const Vec3f& q) { return q.x <= xHi; }) - built);
+                    for (std::uint32_t s = first; s < last; ++s)
                         if (sortedWeights_[s] > 0) splat(s);  // liquid only
                 }
             return;

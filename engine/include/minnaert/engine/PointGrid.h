@@ -6,8 +6,9 @@
 // Layout (that of mn::sph::NeighbourGrid): cubic cells of edge cellSize, cell (x, y, z)
 // with 0 <= (x, y, z) < dims has the lower corner origin + (x, y, z) cellSize and the
 // index x + dims.x (y + dims.y z); the points of cell c are at the sorted positions
-// [cellBegin[c], cellBegin[c + 1]), and sorted position k holds table row sortedRows[k]
-// (ascending cell index, so a run of cells along x is one contiguous range).
+// [cellBegin[c], cellBegin[c + 1]), and sorted position k holds table row sortedRows[k]:
+// ascending cell index, inside a cell ascending x at the build (ties by row), so a run of
+// cells along x is one contiguous range sorted by builtPositions' x (readers bisect it).
 //
 // The grid is of the positions the table's rows had when it was built (builtPositions,
 // by sorted position): rows may have moved since. A reader bounds the motion itself (the
