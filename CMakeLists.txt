@@ -29,6 +29,8 @@ include(cmake/MinnaertOptions.cmake)
 find_package(TBB REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)
+# Google Highway (libhwy-dev): the SPH hot loops' SIMD layer, dispatched at run time.
+find_package(hwy CONFIG REQUIRED)
 
 add_subdirectory(engine)
 

@@ -6,7 +6,7 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake pkg-config git
-  libtbb-dev libeigen3-dev doctest-dev nlohmann-json3-dev libcli11-dev
+  libtbb-dev libeigen3-dev libhwy-dev doctest-dev nlohmann-json3-dev libcli11-dev
   libsdl2-dev libopenal-dev libsndfile1-dev libebur128-dev
   libepoxy-dev libegl-dev libgl-dev libgl1-mesa-dri libstb-dev libpng-dev libimgui-dev
   python3 python3-matplotlib
