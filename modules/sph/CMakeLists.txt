@@ -13,14 +13,20 @@ if(MN_SPH_CORE_ONLY)
 endif()
 mn_add_module(sph SOURCES ${MN_SPH_SOURCES})
 target_include_directories(minnaert_sph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# The fluid lists' 16-lane tests (src/NeighbourListsAvx512.cpp; its own functions get
-# the AVX-512 target by pragma, and the build takes them at run time only on a CPU that
-# has it). No fused multiply-adds in the list files: the distances must round alike in
-# every path (also should MN_NATIVE allow FMA).
-set(MN_SPH_USE_AVX512 OFF)
-if(NOT MN_SCALAR AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set(MN_SPH_USE_AVX512 ON)
+# The SIMD layer: Google Highway. The sources below are each compiled once per SIMD
+# target (hwy/foreach_target.h) and dispatched at run time; MN_SCALAR compiles only
+# Highway's portable EMU128 target. No fused multiply-adds in them nor in the list
+# build: every target must round alike (also should MN_NATIVE allow FMA).
+target_link_libraries(minnaert_sph PRIVATE hwy::hwy)
+# Highway 1.0.3 replaces its portable 4-lane EMU128 target by the 1-lane SCALAR one on
+# GCC < 12.3 for GCC bug 106322 (vectorised 16-bit multiply-high). These loops use only
+# 32-bit lanes, and the pair sums need 4 lanes on every target: keep EMU128.
+target_compile_definitions(minnaert_sph PRIVATE HWY_BROKEN_EMU128=0)
+if(MN_SCALAR)
+  target_compile_definitions(minnaert_sph PRIVATE HWY_COMPILE_ONLY_EMU128=1)
 endif()
-target_compile_definitions(minnaert_sph PRIVATE MN_SPH_AVX512=$<BOOL:${MN_SPH_USE_AVX512}>)
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/NeighbourLists.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/NeighbourListsAvx512.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+set(MN_SPH_SIMD_SOURCES
+  src/NeighbourSearchSimd.cpp)       # candidate tests, full vector width
+list(TRANSFORM MN_SPH_SIMD_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/NeighbourLists.cpp ${MN_SPH_SIMD_SOURCES}
+  PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

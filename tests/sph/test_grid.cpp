@@ -4,12 +4,15 @@
 #include <cstring>
 #include <random>
 #include <set>
+#include <stdexcept>
+#include <string>
 #include <tuple>
 
 #include "minnaert/engine/JobSystem.h"
 #include "minnaert/engine/Storage.h"
 #include "minnaert/sph/NeighbourGrid.h"
 #include "minnaert/sph/NeighbourLists.h"
+#include "minnaert/sph/SimdTargets.h"
 
 using namespace mn;
 using namespace mn::sph;
@@ -57,10 +60,8 @@ TEST_CASE("grid: neighbour lists equal a brute-force search, on 1 and 2 threads"
     g1.build(serial, pts, h);
     g2.build(two, pts, h);
     CHECK(std::equal(g1.sortedIndices().begin(), g1.sortedIndices().end(), g2.sortedIndices().begin()));
-    for (const bool wide : {true, false}) {
-        CAPTURE(wide);
+    {
         NeighbourLists a, b;
-        a.avx512 = b.avx512 = wide;
         buildFluidNeighbours(serial, g1, phase.data(), phases, h, a);
         buildFluidNeighbours(two, g2, phase.data(), phases, h, b);
         for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -110,9 +111,10 @@ TEST_CASE("grid: cells are sorted by x and lists carry exact squared distances, 
     }
 }
 
-TEST_CASE("grid: the 16-lane (AVX-512) and the baseline list builds store the same lists, bit for bit") {
+TEST_CASE("grid: every SIMD target stores the same fluid and boundary lists, bit for bit") {
     // Random sets (with the phase mask, and 1000 m from the origin), a lattice (ties in
-    // x, pairs at exactly the lattice spacing) and a dense cluster (the stride grows).
+    // x, pairs at exactly the lattice spacing) and a dense cluster (the stride grows),
+    // searched on each Highway target this CPU runs and compared with the first (best).
     struct Case {
         std::vector<Vec3f> pts;
         float h;
@@ -129,7 +131,14 @@ TEST_CASE("grid: the 16-lane (AVX-512) and the baseline list builds store the sa
             for (int i = 0; i < 14; ++i) lattice.push_back({0.01f * float(i), 0.01f * float(j), 0.01f * float(k)});
     cases.push_back({lattice, 0.02f, false});
     cases.push_back({randomPoints(300, 0.02f, 33), 0.1f, false});
-    if (!hasAvx512Search()) MESSAGE("no AVX-512 on this CPU or build: both runs take the baseline tests");
+    const std::vector<std::string> targets = simdTargets();
+    REQUIRE(!targets.empty());
+    MESSAGE("SIMD targets compiled and supported here: " << [&] {
+        std::string s;
+        for (const auto& t : targets) s += t + " ";
+        return s;
+    }());
+    CHECK_THROWS_AS(setSimdTarget("NO_SUCH_TARGET"), std::invalid_argument);
     TbbJobSystem two(2);
     PhaseTable phases;
     for (const Case& c : cases) {
@@ -138,22 +147,44 @@ TEST_CASE("grid: the 16-lane (AVX-512) and the baseline list builds store the sa
         for (auto& p : phase) p = (rng() % 3 == 0) ? kAir : kLiquid;
         NeighbourGrid g;
         g.build(two, c.pts, c.h);
-        NeighbourLists wide, base;
-        base.avx512 = false;
-        buildFluidNeighbours(two, g, c.mask ? phase.data() : nullptr, phases, c.h, wide);
-        buildFluidNeighbours(two, g, c.mask ? phase.data() : nullptr, phases, c.h, base);
-        REQUIRE(wide.size() == base.size());
-        CHECK(wide.totalPairs() == base.totalPairs());
-        CHECK(wide.totalPairs() > 10 * c.pts.size());
-        bool same = true;
-        for (std::size_t i = 0; i < c.pts.size(); ++i) {
-            const auto a = wide.of(i), b = base.of(i);
-            const auto da = wide.distances2Of(i), db = base.distances2Of(i);
-            same = same && std::equal(a.begin(), a.end(), b.begin(), b.end()) &&
-                   std::memcmp(da.data(), db.data(), da.size() * sizeof(float)) == 0;
+        // Boundary lists: the first half of the points as walls, every point a query
+        // (in grid order, so the row windows walk forward as in a step).
+        const std::vector<Vec3f> walls(c.pts.begin(), c.pts.begin() + std::ptrdiff_t(c.pts.size() / 2));
+        NeighbourGrid gb;
+        gb.build(two, walls, c.h);
+        const std::vector<Vec3f> queries(g.sortedPositions().begin(), g.sortedPositions().end());
+        NeighbourLists first, firstB;
+        for (const std::string& t : targets) {
+            CAPTURE(t);
+            setSimdTarget(t);
+            CHECK(simdTarget() == t);
+            NeighbourLists l, lb;
+            buildFluidNeighbours(two, g, c.mask ? phase.data() : nullptr, phases, c.h, l);
+            buildBoundaryNeighbours(two, gb, queries, c.h, lb);
+            CHECK(l.totalPairs() > 10 * c.pts.size());
+            CHECK(lb.totalPairs() > c.pts.size());
+            if (t == targets.front()) {
+                first = l;
+                firstB = lb;
+                continue;
+            }
+            REQUIRE(l.size() == first.size());
+            CHECK(l.totalPairs() == first.totalPairs());
+            CHECK(lb.totalPairs() == firstB.totalPairs());
+            bool same = true;
+            for (std::size_t i = 0; i < c.pts.size(); ++i) {
+                const auto a = l.of(i), b = first.of(i);
+                const auto da = l.distances2Of(i), db = first.distances2Of(i);
+                const auto ba = lb.of(i), bb = firstB.of(i);
+                same = same && std::equal(a.begin(), a.end(), b.begin(), b.end()) &&
+                       std::memcmp(da.data(), db.data(), da.size() * sizeof(float)) == 0 &&
+                       std::equal(ba.begin(), ba.end(), bb.begin(), bb.end());
+            }
+            CHECK(same);
         }
-        CHECK(same);
+        setSimdTarget("");
     }
+    CHECK(simdTarget() == targets.front());
 }
 
 TEST_CASE("grid: stride grows so no neighbour is dropped in a dense cluster") {

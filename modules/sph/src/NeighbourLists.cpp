@@ -1,38 +1,14 @@
 #include "minnaert/sph/NeighbourLists.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <numeric>
-#include <string_view>
 
 #include "NeighbourSearch.h"
-#include "Simd.h"
 
 namespace mn::sph {
 
-// NeighbourListsAvx512.cpp: the 16-lane chunk (compiled for AVX-512: call it only
-// when hasAvx512Search()), and whether the build has it.
-std::uint32_t fluidChunkAvx512(const FluidChunkArgs& a, IndexRange r);
-bool avx512SearchCompiled();
-
 std::size_t NeighbourLists::totalPairs() const {
     return std::accumulate(counts.begin(), counts.end(), std::size_t(0));
-}
-
-bool hasAvx512Search() {
-#if defined(__x86_64__) || defined(__i386__)
-    // The 16-lane build needs AVX-512F (zmm compress) and POPCNT; GCC's check also
-    // asks the OS whether it saves the zmm state. MN_SPH_NO_AVX512 (set, not "0")
-    // turns it off for the whole process (to compare the two, or to rule it out).
-    static const bool has = [] {
-        const char* off = std::getenv("MN_SPH_NO_AVX512");
-        if (off != nullptr && *off != '\0' && std::string_view(off) != "0") return false;
-        return avx512SearchCompiled() && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("popcnt");
-    }();
-    return has;
-#else
-    return false;
-#endif
 }
 
 void buildFluidNeighbours(JobSystem& jobs, const NeighbourGrid& grid, const std::uint8_t* phase,
@@ -60,7 +36,6 @@ void buildFluidNeighbours(JobSystem& jobs, const NeighbourGrid& grid, const std:
         if (diff == 0 && phase[0] < kPhaseCount && phases.interacts[phase[0]][phase[0]]) useMask = false;
     }
 
-    const bool wide = out.avx512 && hasAvx512Search();
     for (;;) {
         out.indices.resize(n * out.stride);
         out.distances2.resize(n * out.stride);
@@ -70,7 +45,7 @@ void buildFluidNeighbours(JobSystem& jobs, const NeighbourGrid& grid, const std:
         std::vector<std::uint32_t> maxCount;
         const std::uint32_t needed = parallelReduce(
             jobs, "sph.neighbours.fluid", occupied.size(), 32, std::uint32_t(0), maxCount,
-            [&](IndexRange r) { return wide ? fluidChunkAvx512(args, r) : fluidChunk<BaselineTests>(args, r); },
+            [&](IndexRange r) { return fluidChunk(args, r); },
             [](std::uint32_t a, std::uint32_t b) { return std::max(a, b); });
         out.overflow = 0;
         if (needed <= stride) break;
@@ -132,21 +107,12 @@ void buildBoundaryNeighbours(JobSystem& jobs, const NeighbourGrid& boundaryGrid,
                             lastCell = c;
                             std::size_t total = 0;
                             for (int row = 0; row < nrows; ++row) total += rows[row].end - rows[row].begin;
-                            if (hit.size() < total + 4) hit.resize(total + 4);
+                            if (hit.size() < total + kSearchSpare) hit.resize(total + kSearchSpare);
                         }
                         if (newCell || p.x < lastX)
                             for (int row = 0; row < nrows; ++row) lo[row] = hi[row] = rows[row].begin;
                         lastX = p.x;
-                        for (int row = 0; row < nrows; ++row) {
-                            const Row& R = rows[row];
-                            if (rowGap2(R, p, slack) >= r2Wide) continue;
-                            // (A skipped row's window stays behind: walking on from there is still right.)
-                            const std::uint32_t a = advanceTo<false>(X, lo[row], R.end, p.x - w);
-                            const std::uint32_t b = advanceTo<true>(X, hi[row] > a ? hi[row] : a, R.end, p.x + w);
-                            lo[row] = a;
-                            hi[row] = b;
-                            cnt = testRange<false, false>(X, Y, Z, S, a, b, ~0u, p, r2, hit.data(), nullptr, cnt);
-                        }
+                        cnt = boundaryCandidates(X, Y, Z, S, rows, nrows, lo, hi, p, w, slack, r2, r2Wide, hit.data());
                         std::copy_n(hit.data(), std::min(cnt, stride), out.indices.data() + i * stride);
                     }
                     out.counts[i] = std::min(cnt, stride);

@@ -2,7 +2,7 @@
 // 1 and 2 threads. Prints a table and writes CSV (default out/bench/sph.csv).
 //
 //   bench_sph [--csv PATH] [--large] [--steps N] [--only-search] [--sim-seconds S] [--sim-spacing M]
-//             [--reference-seconds S]
+//             [--reference-seconds S] [--simd-target NAME]
 //   --large        also 200k particles
 //   --sim-seconds  run the dam break this long per solver at 50k (time per simulated second)
 //   --sim-spacing  particle spacing of that run [m] (default 0.0117, ~48.5k; 0.0111 ~59k)
@@ -12,10 +12,9 @@
 //   --steps 0      no step benchmark
 // The simulated-time rows average the density error over every step (the state's, and the
 // solver's final predicted one, which the solve's tolerance bounds).
-// The neighbour search runs with the AVX-512 list tests and, where the CPU has them,
-// again with the baseline (SSE2 or scalar) ones: the `solver` column names which.
-// The steps take the AVX-512 tests where the CPU has them; MN_SPH_NO_AVX512=1 turns
-// them off for the whole run.
+// The neighbour search runs once on each SIMD target the module compiled and this CPU
+// runs (Highway; the `solver` column names it, best first). The steps run on the best
+// target, or on the one --simd-target names.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -26,6 +25,7 @@
 #include <fstream>
 #include <memory>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -35,6 +35,7 @@
 #include "minnaert/sph/NeighbourLists.h"
 #include "minnaert/sph/SceneConfig.h"
 #include "minnaert/sph/Simulation.h"
+#include "minnaert/sph/SimdTargets.h"
 
 using namespace mn;
 using namespace mn::sph;
@@ -65,8 +66,9 @@ struct Row {
 };
 
 // Cube lattice of about n points, spacing s; radius for ~28 neighbours (4/3 pi (h/s)^3 = 28).
-// `wide`: the AVX-512 tests where the CPU has them (else the SSE2 / scalar ones).
-Row searchBench(std::size_t n, unsigned threads, int reps, bool wide) {
+// On SIMD target `target` (one of simdTargets()).
+Row searchBench(std::size_t n, unsigned threads, int reps, const std::string& target) {
+    setSimdTarget(target);
     const float s = 0.01f;
     const int side = int(std::lround(std::cbrt(double(n))));
     std::vector<Vec3f> p;
@@ -77,7 +79,6 @@ Row searchBench(std::size_t n, unsigned threads, int reps, bool wide) {
     auto jobs = makeJobSystem(threads);
     NeighbourGrid g;
     NeighbourLists l;
-    l.avx512 = wide;
     PhaseTable phases;
     g.build(*jobs, p, h);
     buildFluidNeighbours(*jobs, g, nullptr, phases, h, l);  // warm-up
@@ -92,7 +93,7 @@ Row searchBench(std::size_t n, unsigned threads, int reps, bool wide) {
     const auto t1 = Clock::now();
     Row row;
     row.bench = "neighbour_search";
-    row.solver = wide && hasAvx512Search() ? "avx512" : "baseline";  // the list tests taken (baseline: SSE2 or scalar)
+    row.solver = simdTarget();  // the SIMD target the list tests ran on
     row.particles = p.size();
     row.threads = threads;
     row.steps = reps;
@@ -218,15 +219,22 @@ int main(int argc, char** argv) {
     app.add_option("--reference-seconds", referenceSeconds,
                    "run scenes/dam_break_reference.json this long with DFSPH on 2 threads [s]")
         ->check(CLI::Number)->check(CLI::Range(0.0, 1e9));
+    std::string simdTargetName;
+    app.add_option("--simd-target", simdTargetName, "run the steps on this SIMD target (default: the best)");
     CLI11_PARSE(app, argc, argv);
+    try {
+        setSimdTarget(simdTargetName);
+    } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "bench_sph: %s\n", e.what());
+        return 2;
+    }
     std::vector<Row> rows;
     std::vector<std::size_t> sizes{50000};
     if (large) sizes.push_back(200000);
     for (std::size_t n : sizes)
-        for (const bool wide : {true, false}) {
-            if (!wide && !hasAvx512Search()) continue;  // the same tests as the first row
-            for (unsigned t : {1u, 2u}) print(rows.emplace_back(searchBench(n, t, n > 100000 ? 5 : 20, wide)));
-        }
+        for (const std::string& target : simdTargets())
+            for (unsigned t : {1u, 2u}) print(rows.emplace_back(searchBench(n, t, n > 100000 ? 5 : 20, target)));
+    setSimdTarget(simdTargetName);
     if (!onlySearch) {
         // Dam break spacing for ~50k / ~200k particles (fluid block 0.4 x 0.5 x 0.4 m, walls excluded).
         std::vector<float> spacings{0.0117f};

@@ -13,9 +13,9 @@
 // four at a time, test only the row's x-window (p.x - h, p.x + h), found by
 // pointers that only move forward, and skip rows whose [y, z] slab is farther
 // than h (both prunings widened by a slack so they never drop a pair the exact
-// float test keeps); the distance test runs 4 candidates at a time (SSE2), or
-// 16 (AVX-512, compress stores) where the CPU has it and the build could compile
-// it: the same lists, bit for bit (hasAvx512Search(), NeighbourLists::avx512).
+// float test keeps); the distance test runs a full SIMD vector of candidates at a
+// time (4, 8 or 16 lanes: the best Highway target this CPU runs, see SimdTargets.h),
+// with compress stores: the same lists on every target, bit for bit.
 // Boundary queries skip cells with no boundary point in their stencil; while
 // consecutive queries share a boundary cell and x ascends (fluid rows come by
 // cell, by x inside a cell), each row's x-window walks forward as above.
@@ -41,10 +41,6 @@ struct NeighbourLists {
     // run), and would otherwise take n^2 memory.
     std::uint32_t limit = 0;
     std::uint32_t overflow = 0;
-    // Fluid lists: take the 16-lane AVX-512 tests when hasAvx512Search() (false: the
-    // SSE2 / scalar ones). Both give the same lists, bit for bit; this is for
-    // comparing them (tests, bench_sph).
-    bool avx512 = true;
     std::vector<std::uint32_t> counts;   // per particle
     std::vector<std::uint32_t> indices;  // particle i's list at [i*stride, i*stride+counts[i])
     // Fluid lists only: |x_i - x_j|^2 [m^2] of each entry (same layout as indices,
@@ -61,11 +57,6 @@ struct NeighbourLists {
     std::size_t size() const { return counts.size(); }
     std::size_t totalPairs() const;
 };
-
-// True when buildFluidNeighbours can take its AVX-512 tests: the module was built
-// with them (x86-64, not MN_SCALAR), this CPU and OS have AVX-512F, and the
-// environment variable MN_SPH_NO_AVX512 is unset (or "0"). Read once per process.
-bool hasAvx512Search();
 
 // Per-pair scratch for one particle's list (capacity >= stride, rounded up to 8):
 // hot loops gather a pair's data here in list order, compute the pair factors in
