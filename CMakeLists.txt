@@ -16,7 +16,7 @@ option(MN_SANITIZE_ADDRESS "Build with AddressSanitizer and UBSan" OFF)
 option(MN_SANITIZE_THREAD "Build with ThreadSanitizer" OFF)
 option(MN_TRACE "Compile trace zones in (off: they compile to nothing)" ON)
 option(MN_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
-option(MN_SCALAR "SPH module: portable loops only (scalar pair loops, Highway EMU128 target) to test them" OFF)
+option(MN_SCALAR "SPH module: its SIMD loops on Highway's portable EMU128 target only (tests that path)" OFF)
 option(MN_BUILD_TESTS "Build the doctest suite" ON)
 option(MN_BUILD_SANDBOX "Build the sandbox app and benchmarks" ON)
 

@@ -26,7 +26,10 @@ if(MN_SCALAR)
   target_compile_definitions(minnaert_sph PRIVATE HWY_COMPILE_ONLY_EMU128=1)
 endif()
 set(MN_SPH_SIMD_SOURCES
-  src/NeighbourSearchSimd.cpp)       # candidate tests, full vector width
+  src/NeighbourSearchSimd.cpp        # candidate tests, full vector width
+  src/solvers/DFSPH.cpp              # factor, rate and velocity pair loops (PairLanes.h)
+  src/forces/Viscosity_XSPH.cpp
+  src/forces/Viscosity_Thesis.cpp)
 list(TRANSFORM MN_SPH_SIMD_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/NeighbourLists.cpp ${MN_SPH_SIMD_SOURCES}
   PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

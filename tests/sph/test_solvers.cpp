@@ -5,12 +5,14 @@
 #include <cstdio>
 #include <functional>
 #include <map>
+#include <string>
 #include <vector>
 #include <cstdlib>
 
 #include "SphTestUtil.h"
 #include "minnaert/engine/Engine.h"
 #include "minnaert/engine/JobSystem.h"
+#include "minnaert/sph/SimdTargets.h"
 #include "minnaert/sph/Simulation.h"
 #include "minnaert/sph/SphModule.h"
 
@@ -288,6 +290,40 @@ TEST_CASE("same scene on 1 and 2 threads gives the same result (bitwise)") {
         CHECK(differ == 0);
         CHECK(a.diagnostics().kineticEnergy == b.diagnostics().kineticEnergy);
     }
+}
+
+TEST_CASE("DFSPH with both viscosities gives the same bits on every SIMD target") {
+    // The pair loops (DFSPH factor, rate and velocity passes, XSPH, thesis viscosity) sum
+    // in 4 lanes in the same order on every Highway target: the same scene stepped on each
+    // target this CPU runs must end in the same state, bit for bit.
+    const SceneConfig cfg = test::sceneFromJson(sloshJson("dfsph"));
+    const std::vector<std::string> targets = simdTargets();
+    REQUIRE(!targets.empty());
+    std::vector<Vec3f> x0, v0;
+    double e0 = 0;
+    for (const std::string& t : targets) {
+        CAPTURE(t);
+        setSimdTarget(t);  // before the solver and forces are made: they take the target then
+        Simulation sim(cfg);
+        TbbJobSystem two(2);
+        sim.initialize(two);
+        for (int f = 0; f < 4; ++f) sim.advance(two, 1.0 / 60);
+        const ParticleView P = sim.view();
+        CHECK(sim.diagnostics().kineticEnergy > 0);
+        if (t == targets.front()) {
+            x0.assign(P.position, P.position + P.count);
+            v0.assign(P.velocity, P.velocity + P.count);
+            e0 = sim.diagnostics().kineticEnergy;
+            continue;
+        }
+        REQUIRE(P.count == x0.size());
+        std::size_t differ = 0;
+        for (std::size_t i = 0; i < P.count; ++i)
+            if (!(P.position[i] == x0[i]) || !(P.velocity[i] == v0[i])) ++differ;
+        CHECK(differ == 0);
+        CHECK(sim.diagnostics().kineticEnergy == e0);
+    }
+    setSimdTarget("");
 }
 
 TEST_CASE("a time step far above the CFL limit is caught by the adaptive step") {

@@ -1,55 +1,76 @@
-#pragma once
 // Pair loops in groups of 4 list entries (lanes 0..3), shared by the DFSPH passes and the
-// viscosity: each lane sums its entries in list order and the lanes are added as
-// (l0 + l1) + (l2 + l3), on the SSE2 path and on the scalar one (MN_SCALAR) alike, so
-// both give the same bits on any thread count. A last partial group repeats its last
+// viscosity forces, on Highway's 4-lane vectors (hn::FixedTag<float, 4>) on every SIMD
+// target: each lane sums its entries in list order and the lanes are added as
+// (l0 + l1) + (l2 + l3), so every target (SSE4, AVX2, AVX-512, the portable EMU128)
+// gives the same bits, as does any thread count. A last partial group repeats its last
 // index in the unused lanes, whose terms are masked to +0.
-// Private to the module (internal linkage: each file compiles its own copy).
+// Per-target header: include it after hwy/highway.h in a file compiled by
+// hwy/foreach_target.h (it is re-included for each target; no include guard on purpose).
+#if defined(MN_SPH_PAIR_LANES_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef MN_SPH_PAIR_LANES_H_
+#undef MN_SPH_PAIR_LANES_H_
+#else
+#define MN_SPH_PAIR_LANES_H_
+#endif
+
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <span>
 
+#include "hwy/highway.h"
 #include "minnaert/engine/Math.h"
-#include "Simd.h"
 
+HWY_BEFORE_NAMESPACE();
 namespace mn::sph {
+namespace HWY_NAMESPACE {
 namespace {
 
-#if MN_SPH_SSE2
-// All-ones in lanes [0, k), zero above (k in 1..4).
-inline __m128 laneMask(std::size_t k) {
-    alignas(16) static constexpr std::uint32_t bits[8] = {~0u, ~0u, ~0u, ~0u, 0u, 0u, 0u};
-    return _mm_loadu_ps(reinterpret_cast<const float*>(bits + 4 - k));
+namespace hn = hwy::HWY_NAMESPACE;
+using D4 = hn::FixedTag<float, 4>;
+using V4 = hn::Vec<D4>;
+
+// v in lanes [0, k), +0 above (k in 1..4).
+HWY_INLINE V4 keepLanes(V4 v, std::size_t k) { return hn::IfThenElseZero(hn::FirstN(D4(), k), v); }
+
+// (a, b, c, d) in lanes 0..3.
+HWY_INLINE V4 set4(float a, float b, float c, float d) {
+    const D4 d4;
+    const hn::FixedTag<float, 2> d2;
+    const V4 ab = hn::InterleaveLower(d4, hn::ZeroExtendVector(d4, hn::Set(d2, a)), hn::ZeroExtendVector(d4, hn::Set(d2, b)));
+    const V4 cd = hn::InterleaveLower(d4, hn::ZeroExtendVector(d4, hn::Set(d2, c)), hn::ZeroExtendVector(d4, hn::Set(d2, d)));
+    return hn::ConcatLowerLower(d4, cd, ab);
 }
-// The x, y, z of v[j[0..3]] in lanes 0..3 (loads 12 bytes of each, no more).
-inline void gather3(const Vec3f* v, const std::uint32_t* j, __m128& X, __m128& Y, __m128& Z) {
-    const __m128 z = _mm_setzero_ps();
-    const __m128 a0 = _mm_loadl_pi(z, reinterpret_cast<const __m64*>(&v[j[0]].x));
-    const __m128 a1 = _mm_loadl_pi(z, reinterpret_cast<const __m64*>(&v[j[1]].x));
-    const __m128 a2 = _mm_loadl_pi(z, reinterpret_cast<const __m64*>(&v[j[2]].x));
-    const __m128 a3 = _mm_loadl_pi(z, reinterpret_cast<const __m64*>(&v[j[3]].x));
-    const __m128 t0 = _mm_unpacklo_ps(a0, a1), t1 = _mm_unpacklo_ps(a2, a3);  // x0 x1 y0 y1, x2 x3 y2 y3
-    X = _mm_movelh_ps(t0, t1);
-    Y = _mm_movehl_ps(t1, t0);
-    Z = _mm_setr_ps(v[j[0]].z, v[j[1]].z, v[j[2]].z, v[j[3]].z);
+
+// The x, y, z of v[j[0..3]] in lanes 0..3 (loads 8 bytes at a time, inside each Vec3f).
+HWY_INLINE void gather3(const Vec3f* v, const std::uint32_t* j, V4& X, V4& Y, V4& Z) {
+    const D4 d4;
+    const hn::FixedTag<float, 2> d2;
+    auto pair = [&](const float* p) { return hn::ZeroExtendVector(d4, hn::LoadU(d2, p)); };
+    const V4 t0 = hn::InterleaveLower(d4, pair(&v[j[0]].x), pair(&v[j[1]].x));  // x0 x1 y0 y1
+    const V4 t1 = hn::InterleaveLower(d4, pair(&v[j[2]].x), pair(&v[j[3]].x));  // x2 x3 y2 y3
+    const V4 u0 = hn::InterleaveLower(d4, pair(&v[j[0]].y), pair(&v[j[1]].y));  // y0 y1 z0 z1
+    const V4 u1 = hn::InterleaveLower(d4, pair(&v[j[2]].y), pair(&v[j[3]].y));  // y2 y3 z2 z3
+    X = hn::ConcatLowerLower(d4, t1, t0);
+    Y = hn::ConcatUpperUpper(d4, t1, t0);
+    Z = hn::ConcatUpperUpper(d4, u1, u0);
 }
+
 // (l0 + l1) + (l2 + l3).
-inline float sumLanes(__m128 v) {
-    const __m128 p = _mm_add_ps(v, _mm_shuffle_ps(v, v, _MM_SHUFFLE(3, 3, 1, 1)));  // l0+l1 in 0, l2+l3 in 2
-    return _mm_cvtss_f32(_mm_add_ss(p, _mm_movehl_ps(p, p)));
+HWY_INLINE float sumLanes(V4 v) {
+    const V4 p = hn::Add(v, hn::Shuffle2301(v));  // l0 + l1 in lane 0, l2 + l3 in lane 2
+    return hn::GetLane(hn::Add(p, hn::Shuffle1032(p)));
 }
-#endif
 
 // Indices of entries t.. of a list in a last group of 4, the last one repeated.
-inline void tailFill(std::span<const std::uint32_t> list, std::size_t t, std::uint32_t* j) {
+HWY_INLINE void tailFill(std::span<const std::uint32_t> list, std::size_t t, std::uint32_t* j) {
     for (std::size_t l = 0; l < 4; ++l) j[l] = list[std::min(t + l, list.size() - 1)];
 }
 
 // group(t, j, lanes) for the list's entries t..t+3 (indices j, `lanes` of them real): full
 // groups in order, then the last, partial one with its last index repeated (tailFill).
 template <class Group>
-inline void forEachGroup(std::span<const std::uint32_t> list, Group&& group) {
+HWY_INLINE void forEachGroup(std::span<const std::uint32_t> list, Group&& group) {
     const std::size_t m = list.size();
     std::size_t t = 0;
     for (; t + 4 <= m; t += 4) group(t, list.data() + t, std::size_t(4));
@@ -61,4 +82,8 @@ inline void forEachGroup(std::span<const std::uint32_t> list, Group&& group) {
 }
 
 }  // namespace
+}  // namespace HWY_NAMESPACE
 }  // namespace mn::sph
+HWY_AFTER_NAMESPACE();
+
+#endif  // per-target include guard

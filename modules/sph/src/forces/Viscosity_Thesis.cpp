@@ -12,11 +12,16 @@
 #include <type_traits>
 
 #include "minnaert/sph/Force.h"
+
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "forces/Viscosity_Thesis.cpp"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+#include "hwy/highway.h"
 #include "PairLanes.h"
-#include "Simd.h"
 
+HWY_BEFORE_NAMESPACE();
 namespace mn::sph {
-
+namespace HWY_NAMESPACE {
 namespace {
 class ViscosityThesis final : public Force {
 public:
@@ -52,39 +57,28 @@ public:
                     else return 0.5f * (mui + mu[P.phase[j]]) * mass[P.phase[j]];
                 };
                 Vec3f sum;
-#if MN_SPH_SSE2
                 {
-                    const __m128 vix = _mm_set1_ps(vi.x), viy = _mm_set1_ps(vi.y), viz = _mm_set1_ps(vi.z);
-                    const __m128 h4 = _mm_set1_ps(K.h), visc4 = _mm_set1_ps(K.visc);
-                    __m128 ax = _mm_setzero_ps(), ay = _mm_setzero_ps(), az = _mm_setzero_ps();
+                    const D4 d;
+                    const V4 vix = hn::Set(d, vi.x), viy = hn::Set(d, vi.y), viz = hn::Set(d, vi.z);
+                    const V4 h4 = hn::Set(d, K.h), visc4 = hn::Set(d, K.visc);
+                    V4 ax = hn::Zero(d), ay = hn::Zero(d), az = hn::Zero(d);
                     forEachGroup(list, [&](std::size_t t, const std::uint32_t* j, std::size_t lanes) {
                         alignas(16) float d2[4];
                         for (std::size_t l = 0; l < 4; ++l) d2[l] = r2[t + std::min(l, lanes - 1)];
-                        __m128 X, Y, Z;
+                        V4 X, Y, Z;
                         gather3(P.velocity, j, X, Y, Z);
-                        const __m128 rho = _mm_setr_ps(P.density[j[0]], P.density[j[1]], P.density[j[2]], P.density[j[3]]);
-                        const __m128 c = _mm_setr_ps(coef(j[0]), coef(j[1]), coef(j[2]), coef(j[3]));
-                        const __m128 rr = _mm_sqrt_ps(_mm_load_ps(d2));
+                        const V4 rho = set4(P.density[j[0]], P.density[j[1]], P.density[j[2]], P.density[j[3]]);
+                        const V4 c = set4(coef(j[0]), coef(j[1]), coef(j[2]), coef(j[3]));
+                        const V4 rr = hn::Sqrt(hn::Load(d, d2));
                         // lap W = visc (h - r) for r < h, else 0 (MuellerKernel::viscosityLaplacian).
-                        const __m128 lap = _mm_and_ps(_mm_cmplt_ps(rr, h4), _mm_mul_ps(visc4, _mm_sub_ps(h4, rr)));
-                        const __m128 w = _mm_and_ps(_mm_mul_ps(_mm_div_ps(c, rho), lap), laneMask(lanes));
-                        ax = _mm_add_ps(ax, _mm_mul_ps(_mm_sub_ps(X, vix), w));
-                        ay = _mm_add_ps(ay, _mm_mul_ps(_mm_sub_ps(Y, viy), w));
-                        az = _mm_add_ps(az, _mm_mul_ps(_mm_sub_ps(Z, viz), w));
+                        const V4 lap = hn::IfThenElseZero(hn::Lt(rr, h4), hn::Mul(visc4, hn::Sub(h4, rr)));
+                        const V4 w = keepLanes(hn::Mul(hn::Div(c, rho), lap), lanes);
+                        ax = hn::Add(ax, hn::Mul(hn::Sub(X, vix), w));
+                        ay = hn::Add(ay, hn::Mul(hn::Sub(Y, viy), w));
+                        az = hn::Add(az, hn::Mul(hn::Sub(Z, viz), w));
                     });
                     sum = {sumLanes(ax), sumLanes(ay), sumLanes(az)};
                 }
-#else
-                {
-                    Vec3f acc[4] = {};
-                    for (std::size_t t = 0; t < list.size(); ++t) {
-                        const std::uint32_t j = list[t];
-                        const float w = coef(j) / P.density[j] * K.viscosityLaplacian(std::sqrt(r2[t]));
-                        acc[t & 3] += (P.velocity[j] - vi) * w;
-                    }
-                    sum = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-                }
-#endif
                 if (muB > 0) {
                     for (const std::uint32_t b : ctx.boundaryNeighbours.of(i)) {
                         const Vec3f d = xi - B.position[b];
@@ -106,8 +100,21 @@ private:
 };
 }  // namespace
 
+// The force compiled for this target (HWY_DYNAMIC_DISPATCH picks one per force made).
+Force* MakeViscosityThesis(float boundaryViscosity) { return new ViscosityThesis(boundaryViscosity); }
+
+}  // namespace HWY_NAMESPACE
+}  // namespace mn::sph
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace mn::sph {
+
+HWY_EXPORT(MakeViscosityThesis);
+
 std::unique_ptr<Force> makeViscosityThesis(const ForceParameters& p) {
-    return std::make_unique<ViscosityThesis>(float(p.number("boundaryViscosity", 0.0)));
+    return std::unique_ptr<Force>(HWY_DYNAMIC_DISPATCH(MakeViscosityThesis)(float(p.number("boundaryViscosity", 0.0))));
 }
 
 }  // namespace mn::sph
+#endif

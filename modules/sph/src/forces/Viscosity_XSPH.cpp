@@ -12,11 +12,16 @@
 #include <algorithm>
 
 #include "minnaert/sph/Force.h"
+
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "forces/Viscosity_XSPH.cpp"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+#include "hwy/highway.h"
 #include "PairLanes.h"
-#include "Simd.h"
 
+HWY_BEFORE_NAMESPACE();
 namespace mn::sph {
-
+namespace HWY_NAMESPACE {
 namespace {
 class ViscosityXsph final : public Force {
 public:
@@ -45,11 +50,11 @@ public:
                     // Summed in 4 lanes in list order (PairLanes.h), the same on every build:
                     // lane l takes the entries t = l mod 4; pairs of another phase add nothing.
                     Vec3f sum;
-#if MN_SPH_SSE2
                     {
-                        const __m128 vix = _mm_set1_ps(vi.x), viy = _mm_set1_ps(vi.y), viz = _mm_set1_ps(vi.z);
-                        const __m128 mi = _mm_set1_ps(mass[pi]);
-                        __m128 ax = _mm_setzero_ps(), ay = _mm_setzero_ps(), az = _mm_setzero_ps();
+                        const D4 d;
+                        const V4 vix = hn::Set(d, vi.x), viy = hn::Set(d, vi.y), viz = hn::Set(d, vi.z);
+                        const V4 mi = hn::Set(d, mass[pi]);
+                        V4 ax = hn::Zero(d), ay = hn::Zero(d), az = hn::Zero(d);
                         forEachGroup(list, [&](std::size_t t, const std::uint32_t* j, std::size_t lanes) {
                             alignas(16) float w4[4];
                             alignas(16) std::uint32_t same[4];
@@ -57,30 +62,18 @@ public:
                                 w4[l] = S.a[t + std::min(l, lanes - 1)];
                                 same[l] = l < lanes && P.phase[j[l]] == pi ? ~0u : 0u;
                             }
-                            __m128 X, Y, Z;
+                            V4 X, Y, Z;
                             gather3(P.velocity, j, X, Y, Z);
-                            const __m128 rho = _mm_setr_ps(P.density[j[0]], P.density[j[1]], P.density[j[2]], P.density[j[3]]);
-                            const __m128 keep = _mm_load_ps(reinterpret_cast<const float*>(same));
+                            const V4 rho = set4(P.density[j[0]], P.density[j[1]], P.density[j[2]], P.density[j[3]]);
+                            const auto keep = hn::MaskFromVec(hn::BitCast(d, hn::Load(hn::RebindToUnsigned<D4>(), same)));
                             // V_j W_ij, V_j = m / rho_j, zero where the lane is off.
-                            const __m128 w = _mm_and_ps(_mm_mul_ps(_mm_div_ps(mi, rho), _mm_load_ps(w4)), keep);
-                            ax = _mm_add_ps(ax, _mm_and_ps(_mm_mul_ps(_mm_sub_ps(X, vix), w), keep));
-                            ay = _mm_add_ps(ay, _mm_and_ps(_mm_mul_ps(_mm_sub_ps(Y, viy), w), keep));
-                            az = _mm_add_ps(az, _mm_and_ps(_mm_mul_ps(_mm_sub_ps(Z, viz), w), keep));
+                            const V4 w = hn::IfThenElseZero(keep, hn::Mul(hn::Div(mi, rho), hn::Load(d, w4)));
+                            ax = hn::Add(ax, hn::IfThenElseZero(keep, hn::Mul(hn::Sub(X, vix), w)));
+                            ay = hn::Add(ay, hn::IfThenElseZero(keep, hn::Mul(hn::Sub(Y, viy), w)));
+                            az = hn::Add(az, hn::IfThenElseZero(keep, hn::Mul(hn::Sub(Z, viz), w)));
                         });
                         sum = {sumLanes(ax), sumLanes(ay), sumLanes(az)};
                     }
-#else
-                    {
-                        Vec3f acc[4] = {};
-                        for (std::size_t t = 0; t < m; ++t) {
-                            const std::uint32_t j = list[t];
-                            if (P.phase[j] != pi) continue;
-                            const float Vj = mass[pi] / P.density[j];
-                            acc[t & 3] += (P.velocity[j] - vi) * (Vj * S.a[t]);
-                        }
-                        sum = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-                    }
-#endif
                     P.acceleration[i] += sum * scale;
                 }
             });
@@ -93,8 +86,22 @@ private:
 };
 }  // namespace
 
+// The force compiled for this target (HWY_DYNAMIC_DISPATCH picks one per force made).
+Force* MakeViscosityXsph(float c) { return new ViscosityXsph(c); }
+
+}  // namespace HWY_NAMESPACE
+}  // namespace mn::sph
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace mn::sph {
+
+HWY_EXPORT(MakeViscosityXsph);
+
 std::unique_ptr<Force> makeViscosityXsph(const ForceParameters& p) {
-    return std::make_unique<ViscosityXsph>(float(std::clamp(p.number("coefficient", 0.0), 0.0, 1.0)));
+    const float c = float(std::clamp(p.number("coefficient", 0.0), 0.0, 1.0));
+    return std::unique_ptr<Force>(HWY_DYNAMIC_DISPATCH(MakeViscosityXsph)(c));
 }
 
 }  // namespace mn::sph
+#endif

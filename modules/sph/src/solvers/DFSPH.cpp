@@ -34,8 +34,9 @@
 // constraints of their own (Band et al. 2018); off, lambda_b = 0 (Akinci's pressure mirrored
 // once). The pressure column is p_i = (lambda_i + lambdaV_i) delta_i^2.
 // Speed: the factor pass keeps grad W of every pair (positions move only in integration),
-// and the passes read them 4 pairs at a time (PairLanes.h; the scalar build sums in the
-// same lane order, bit for bit).
+// and the passes read them 4 pairs at a time (PairLanes.h: the same lane order and bits on
+// every SIMD target). Highway compiles the solver once per target and makeDfsph makes the
+// best one this CPU runs.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -47,12 +48,17 @@
 #include <Eigen/LU>
 
 #include "minnaert/sph/PressureSolver.h"
+
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "solvers/DFSPH.cpp"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+#include "hwy/highway.h"
 #include "PairLanes.h"
-#include "Simd.h"
 #include "solvers/WallConstraints.h"
 
+HWY_BEFORE_NAMESPACE();
 namespace mn::sph {
-
+namespace HWY_NAMESPACE {
 namespace {
 
 struct Sums {
@@ -106,66 +112,47 @@ public:
                     std::copy(list.begin(), list.end(), idx_.data() + off_[i]);
                     Vec3f G{}, Gb{};
                     float Sum = 0;  // sum_j |grad W_ij|^2 / M_j
-#if MN_SPH_SSE2
                     {
-                        const __m128 xx = _mm_set1_ps(xi.x), xy = _mm_set1_ps(xi.y), xz = _mm_set1_ps(xi.z);
-                        __m128 Gx = _mm_setzero_ps(), Gy = _mm_setzero_ps(), Gz = _mm_setzero_ps(), S4 = _mm_setzero_ps();
+                        const D4 d;
+                        const V4 xx = hn::Set(d, xi.x), xy = hn::Set(d, xi.y), xz = hn::Set(d, xi.z);
+                        V4 Gx = hn::Zero(d), Gy = hn::Zero(d), Gz = hn::Zero(d), S4 = hn::Zero(d);
                         // Lanes past the list's end (the last group) read the scratch's spare
                         // (finite) entries, are masked off and not stored.
                         auto group = [&](std::size_t t, const std::uint32_t* j, std::size_t lanes) {
-                            __m128 X, Y, Z;
+                            V4 X, Y, Z;
                             gather3(P.position, j, X, Y, Z);
-                            const __m128 g = _mm_loadu_ps(S.a + t);
-                            const __m128 wx = _mm_mul_ps(_mm_sub_ps(xx, X), g);
-                            const __m128 wy = _mm_mul_ps(_mm_sub_ps(xy, Y), g);
-                            const __m128 wz = _mm_mul_ps(_mm_sub_ps(xz, Z), g);
+                            const V4 g = hn::LoadU(d, S.a + t);
+                            const V4 wx = hn::Mul(hn::Sub(xx, X), g);
+                            const V4 wy = hn::Mul(hn::Sub(xy, Y), g);
+                            const V4 wz = hn::Mul(hn::Sub(xz, Z), g);
                             if (lanes == 4) {
-                                _mm_storeu_ps(gx + t, wx);
-                                _mm_storeu_ps(gy + t, wy);
-                                _mm_storeu_ps(gz + t, wz);
+                                hn::StoreU(wx, d, gx + t);
+                                hn::StoreU(wy, d, gy + t);
+                                hn::StoreU(wz, d, gz + t);
                             } else {
                                 alignas(16) float e[12];
-                                _mm_store_ps(e, wx);
-                                _mm_store_ps(e + 4, wy);
-                                _mm_store_ps(e + 8, wz);
+                                hn::Store(wx, d, e);
+                                hn::Store(wy, d, e + 4);
+                                hn::Store(wz, d, e + 8);
                                 for (std::size_t l = 0; l < lanes; ++l) {
                                     gx[t + l] = e[l];
                                     gy[t + l] = e[4 + l];
                                     gz[t + l] = e[8 + l];
                                 }
                             }
-                            __m128 im;
-                            if (uniform_) im = _mm_set1_ps(invOnly);
-                            else im = _mm_setr_ps(invMass_[P.phase[j[0]]], invMass_[P.phase[j[1]]],
-                                                  invMass_[P.phase[j[2]]], invMass_[P.phase[j[3]]]);
-                            const __m128 keep = laneMask(lanes);
-                            Gx = _mm_add_ps(Gx, _mm_and_ps(wx, keep));
-                            Gy = _mm_add_ps(Gy, _mm_and_ps(wy, keep));
-                            Gz = _mm_add_ps(Gz, _mm_and_ps(wz, keep));
-                            const __m128 w2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(wx, wx), _mm_mul_ps(wy, wy)), _mm_mul_ps(wz, wz));
-                            S4 = _mm_add_ps(S4, _mm_and_ps(_mm_mul_ps(im, w2), keep));
+                            const V4 im = uniform_ ? hn::Set(d, invOnly)
+                                                   : set4(invMass_[P.phase[j[0]]], invMass_[P.phase[j[1]]],
+                                                          invMass_[P.phase[j[2]]], invMass_[P.phase[j[3]]]);
+                            Gx = hn::Add(Gx, keepLanes(wx, lanes));
+                            Gy = hn::Add(Gy, keepLanes(wy, lanes));
+                            Gz = hn::Add(Gz, keepLanes(wz, lanes));
+                            const V4 w2 = hn::Add(hn::Add(hn::Mul(wx, wx), hn::Mul(wy, wy)), hn::Mul(wz, wz));
+                            S4 = hn::Add(S4, keepLanes(hn::Mul(im, w2), lanes));
                         };
                         forEachGroup(list, group);
                         G = {sumLanes(Gx), sumLanes(Gy), sumLanes(Gz)};
                         Sum = sumLanes(S4);
                     }
-#else
-                    {
-                        Vec3f Gl[4] = {};
-                        float Sl[4] = {};
-                        for (std::size_t t = 0; t < m; ++t) {
-                            const Vec3f w = (xi - P.position[list[t]]) * S.a[t];
-                            gx[t] = w.x;
-                            gy[t] = w.y;
-                            gz[t] = w.z;
-                            const float im = uniform_ ? invOnly : invMass_[P.phase[list[t]]];
-                            Gl[t & 3] += w;
-                            Sl[t & 3] += im * dot(w, w);
-                        }
-                        G = (Gl[0] + Gl[1]) + (Gl[2] + Gl[3]);
-                        Sum = (Sl[0] + Sl[1]) + (Sl[2] + Sl[3]);
-                    }
-#endif
                     const auto blist = ctx.boundaryNeighbours.of(i);
                     Vec3f* __restrict bg = bg_.data() + boff_[i];
                     float wallRate = 0;
@@ -387,27 +374,19 @@ private:
                     const std::span<const std::uint32_t> list = pairsOf(i);
                     Vec3f a;
                     // Pairs with s_i + s_j = 0 add exact zeros, so no test.
-#if MN_SPH_SSE2
                     {
-                        const __m128 si4 = _mm_set1_ps(si);
-                        __m128 ax = _mm_setzero_ps(), ay = _mm_setzero_ps(), az = _mm_setzero_ps();
+                        const D4 d;
+                        const V4 si4 = hn::Set(d, si);
+                        V4 ax = hn::Zero(d), ay = hn::Zero(d), az = hn::Zero(d);
                         forEachGroup(list, [&](std::size_t t, const std::uint32_t* j, std::size_t lanes) {
-                            const __m128 sj = _mm_setr_ps(s[j[0]], s[j[1]], s[j[2]], s[j[3]]);
-                            const __m128 c = _mm_and_ps(_mm_add_ps(si4, sj), laneMask(lanes));
-                            ax = _mm_add_ps(ax, _mm_mul_ps(_mm_loadu_ps(gx + t), c));
-                            ay = _mm_add_ps(ay, _mm_mul_ps(_mm_loadu_ps(gy + t), c));
-                            az = _mm_add_ps(az, _mm_mul_ps(_mm_loadu_ps(gz + t), c));
+                            const V4 sj = set4(s[j[0]], s[j[1]], s[j[2]], s[j[3]]);
+                            const V4 c = keepLanes(hn::Add(si4, sj), lanes);
+                            ax = hn::Add(ax, hn::Mul(hn::LoadU(d, gx + t), c));
+                            ay = hn::Add(ay, hn::Mul(hn::LoadU(d, gy + t), c));
+                            az = hn::Add(az, hn::Mul(hn::LoadU(d, gz + t), c));
                         });
                         a = {sumLanes(ax), sumLanes(ay), sumLanes(az)};
                     }
-#else
-                    {
-                        Vec3f acc[4] = {};
-                        for (std::size_t t = 0; t < list.size(); ++t)
-                            acc[t & 3] += Vec3f{gx[t], gy[t], gz[t]} * (si + s[list[t]]);
-                        a = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-                    }
-#endif
                     // The fluid's own wall term sum_b phi_b s_i grad W_ib = s_i G_wall,i; the wall
                     // samples' multipliers pair by pair (uncorrected gradients, see correctGradients).
                     a += wallGrad_[i] * si;
@@ -440,29 +419,21 @@ private:
         const float* __restrict gz = gz_.data() + off_[i];
         const std::span<const std::uint32_t> list = pairsOf(i);
         float rate;
-#if MN_SPH_SSE2
         {
-            const __m128 vix = _mm_set1_ps(vi.x), viy = _mm_set1_ps(vi.y), viz = _mm_set1_ps(vi.z);
-            __m128 acc = _mm_setzero_ps();
+            const D4 d;
+            const V4 vix = hn::Set(d, vi.x), viy = hn::Set(d, vi.y), viz = hn::Set(d, vi.z);
+            V4 acc = hn::Zero(d);
             forEachGroup(list, [&](std::size_t t, const std::uint32_t* j, std::size_t lanes) {
-                __m128 X, Y, Z;
+                V4 X, Y, Z;
                 gather3(v, j, X, Y, Z);
-                const __m128 dx = _mm_sub_ps(vix, X), dy = _mm_sub_ps(viy, Y), dz = _mm_sub_ps(viz, Z);
+                const V4 dx = hn::Sub(vix, X), dy = hn::Sub(viy, Y), dz = hn::Sub(viz, Z);
                 // dot(v_i - v_j, grad W_ij) as (x x + y y) + z z.
-                const __m128 d = _mm_add_ps(
-                    _mm_add_ps(_mm_mul_ps(dx, _mm_loadu_ps(gx + t)), _mm_mul_ps(dy, _mm_loadu_ps(gy + t))),
-                    _mm_mul_ps(dz, _mm_loadu_ps(gz + t)));
-                acc = _mm_add_ps(acc, _mm_and_ps(d, laneMask(lanes)));
+                const V4 dd = hn::Add(hn::Add(hn::Mul(dx, hn::LoadU(d, gx + t)), hn::Mul(dy, hn::LoadU(d, gy + t))),
+                                      hn::Mul(dz, hn::LoadU(d, gz + t)));
+                acc = hn::Add(acc, keepLanes(dd, lanes));
             });
             rate = sumLanes(acc);
         }
-#else
-        {
-            float acc[4] = {};
-            for (std::size_t t = 0; t < list.size(); ++t) acc[t & 3] += dot(vi - v[list[t]], Vec3f{gx[t], gy[t], gz[t]});
-            rate = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-        }
-#endif
         // sum_b phi_b (v_i - v_b) . grad W_ib = v_i . G_wall,i - sum_b phi_b v_b . grad W_ib.
         rate += dot(vi, wallGrad_[i]);
         if (moving) rate -= wallRate_[i];
@@ -668,6 +639,21 @@ private:
 
 }  // namespace
 
-std::unique_ptr<PressureSolver> makeDfsph(const SolverConfig& c) { return std::make_unique<Dfsph>(c); }
+// The solver compiled for this target (HWY_DYNAMIC_DISPATCH picks one per solver made).
+PressureSolver* MakeDfsph(const SolverConfig& c) { return new Dfsph(c); }
+
+}  // namespace HWY_NAMESPACE
+}  // namespace mn::sph
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace mn::sph {
+
+HWY_EXPORT(MakeDfsph);
+
+std::unique_ptr<PressureSolver> makeDfsph(const SolverConfig& c) {
+    return std::unique_ptr<PressureSolver>(HWY_DYNAMIC_DISPATCH(MakeDfsph)(c));
+}
 
 }  // namespace mn::sph
+#endif
