@@ -3,8 +3,8 @@
 // (hwy/foreach_target.h: on x86-64 EMU128, SSSE3, SSE4, AVX2 and AVX3, i.e. AVX-512;
 // EMU128 alone with MN_SCALAR) and fluidChunk / boundaryCandidates call the best one this
 // CPU runs (HWY_DYNAMIC_DISPATCH; setSimdTarget narrows the choice).
-// The candidate tests run at the target's full width (4 lanes on EMU128 and SSE4, 8 on
-// AVX2, 16 on AVX-512), with compress stores on AVX-512 and branchless lane stores below. The lists are exact, so every width stores
+// The candidate tests run 16 lanes with compress stores on AVX-512 and 4 lanes with
+// branchless lane stores on the other targets (SearchTag). The lists are exact, so every width stores
 // the same lists in the same order with the same distances, bit for bit (tested): each
 // |d|^2 is (dx dx + dy dy) + dz dz in lane-wise IEEE operations, and CMake compiles this
 // file with -ffp-contract=off so no target fuses them into multiply-adds.
@@ -49,6 +49,14 @@ HWY_INLINE hn::Vec<D> LoadTail(D d, hn::Mask<D> m, const T* p) {
 #endif
 }
 
+// The candidate tests' vector: AVX-512's full 16 lanes (compress stores); 4 lanes below,
+// where branchless lane stores of 8 lanes measured slower than 4 (bench_sph, AVX2).
+#if HWY_TARGET <= HWY_AVX3
+using SearchTag = hn::ScalableTag<float>;
+#else
+using SearchTag = hn::CappedTag<float, 4>;
+#endif
+
 // First position k in [a, end) of a row sorted by x with X[k] > x (kStrict: >= x)
 // when X[a-1] <= x: walks forward 8 at a time (two groups of 4, padded arrays), without
 // data-dependent branches in the usual case of a short step (branch mispredictions cost
@@ -79,7 +87,7 @@ template <bool kDist, int Q, bool kSelf>
 HWY_INLINE void block(const float* X, const float* Y, const float* Z, const std::uint32_t* S, std::uint32_t lo,
                       std::uint32_t hi, std::uint32_t self0, const Vec3f* p, float r2, std::uint32_t* const* out,
                       float* const* out2, std::uint32_t* cnt) {
-    const hn::ScalableTag<float> d;
+    const SearchTag d;
     const hn::RebindToUnsigned<decltype(d)> du;
     const std::uint32_t N = std::uint32_t(hn::Lanes(d));
     const auto rr = hn::Set(d, r2);

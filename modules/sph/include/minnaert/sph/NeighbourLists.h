@@ -13,9 +13,9 @@
 // four at a time, test only the row's x-window (p.x - h, p.x + h), found by
 // pointers that only move forward, and skip rows whose [y, z] slab is farther
 // than h (both prunings widened by a slack so they never drop a pair the exact
-// float test keeps); the distance test runs a full SIMD vector of candidates at a
-// time (4, 8 or 16 lanes: the best Highway target this CPU runs, see SimdTargets.h),
-// with compress stores: the same lists on every target, bit for bit.
+// float test keeps); the distance test runs 16 candidates at a time with compress
+// stores where the CPU has AVX-512, else 4 (the best Highway target this CPU runs, see
+// SimdTargets.h): the same lists on every target, bit for bit.
 // Boundary queries skip cells with no boundary point in their stencil; while
 // consecutive queries share a boundary cell and x ascends (fluid rows come by
 // cell, by x inside a cell), each row's x-window walks forward as above.
