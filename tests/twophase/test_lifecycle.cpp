@@ -1,14 +1,16 @@
 // Where air comes from and where it goes (AirLifecycle.h): nothing in a pool at rest; a
 // void the liquid closes around becomes air particles carrying its measured volume; a
 // bubble the particles cannot resolve goes to the bubbles module (air.handovers); a bubble
-// that breaks the surface escapes; the same air on 1 and 2 threads.
+// that breaks the surface escapes; the same air on 1 and 2 threads and on every SIMD target.
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "TwoPhaseTestUtil.h"
+#include "minnaert/sph/SimdTargets.h"
 
 using namespace mn;
 using namespace mn::sph;
@@ -134,4 +136,38 @@ TEST_CASE("lifecycle: the same air on 1 and 2 threads, bit for bit") {
     REQUIRE(a.first.size() == b.first.size());
     CHECK(a.second == b.second);
     CHECK(std::memcmp(a.first.data(), b.first.data(), a.first.size() * sizeof(Vec3f)) == 0);
+}
+
+TEST_CASE("lifecycle: water and air step to the same bits on every SIMD target") {
+    // Two phases take the pair loops' per-phase paths (inverse masses, XSPH's same-phase
+    // mask, averaged viscosities) and the list build's phase mask: each Highway target this
+    // CPU runs must give the same state.
+    const std::vector<std::string> targets = simdTargets();
+    REQUIRE(!targets.empty());
+    std::vector<Vec3f> x0, v0;
+    std::size_t air0 = 0;
+    for (const std::string& t : targets) {
+        CAPTURE(t);
+        setSimdTarget(t);  // before the scene makes its solver and forces
+        TbbJobSystem jobs(2);
+        test::PoolOptions o = smallPool(0.0126f);
+        o.air = R"({ "blocks": [ {"shape": "sphere", "center": [0, 0.07, 0], "radius": 0.03} ] })";
+        test::TwoPhaseScene scene(test::poolJson(o), jobs);
+        for (int f = 0; f < 3; ++f) scene.twoPhase->advance(jobs, 1.0 / 30);
+        const ParticleView P = scene.sim->view();
+        std::size_t air = 0;
+        for (std::size_t i = 0; i < P.count; ++i) air += P.phase[i] == kAir;
+        if (t == targets.front()) {
+            REQUIRE(air > 10);
+            x0.assign(P.position, P.position + P.count);
+            v0.assign(P.velocity, P.velocity + P.count);
+            air0 = air;
+            continue;
+        }
+        REQUIRE(P.count == x0.size());
+        CHECK(air == air0);
+        CHECK(std::memcmp(P.position, x0.data(), x0.size() * sizeof(Vec3f)) == 0);
+        CHECK(std::memcmp(P.velocity, v0.data(), v0.size() * sizeof(Vec3f)) == 0);
+    }
+    setSimdTarget("");
 }
