@@ -3,8 +3,8 @@
 // (hwy/foreach_target.h: on x86-64 EMU128, SSSE3, SSE4, AVX2 and AVX3, i.e. AVX-512;
 // EMU128 alone with MN_SCALAR) and fluidChunk / boundaryCandidates call the best one this
 // CPU runs (HWY_DYNAMIC_DISPATCH; setSimdTarget narrows the choice).
-// The candidate tests run 16 lanes with compress stores on AVX-512 and 4 lanes with
-// branchless lane stores on the other targets (SearchTag). The lists are exact, so every width stores
+// The fluid candidate tests run 16 lanes with compress stores on AVX-512 and 4 lanes with
+// branchless lane stores on the other targets (SearchTag); the boundary ones 4 lanes on all. The lists are exact, so every width stores
 // the same lists in the same order with the same distances, bit for bit (tested): each
 // |d|^2 is (dx dx + dy dy) + dz dz in lane-wise IEEE operations, and CMake compiles this
 // file with -ffp-contract=off so no target fuses them into multiply-adds.
@@ -83,11 +83,11 @@ HWY_INLINE std::uint32_t AdvanceTo(const float* X, std::uint32_t a, std::uint32_
 // candidates is loaded once per block of queries (the last, partial one by a masked
 // load: lanes past hi are off); each query's hits are compressed to the front of a
 // vector and stored whole, so the buffers need kSearchSpare entries past the count.
-template <bool kDist, int Q, bool kSelf>
+template <class D, bool kDist, int Q, bool kSelf>
 HWY_INLINE void block(const float* X, const float* Y, const float* Z, const std::uint32_t* S, std::uint32_t lo,
                       std::uint32_t hi, std::uint32_t self0, const Vec3f* p, float r2, std::uint32_t* const* out,
                       float* const* out2, std::uint32_t* cnt) {
-    const SearchTag d;
+    const D d;
     const hn::RebindToUnsigned<decltype(d)> du;
     const std::uint32_t N = std::uint32_t(hn::Lanes(d));
     const auto rr = hn::Set(d, r2);
@@ -208,20 +208,20 @@ std::uint32_t FluidChunk(const FluidChunkArgs& A, IndexRange r) {
                 const bool self = row == selfRow;
                 switch (nq) {
                     case 4:
-                        if (self) block<true, 4, true>(X, Y, Z, S, a, b, k0, p, r2, hitQ, hitD2Q, cnt);
-                        else block<true, 4, false>(X, Y, Z, S, a, b, k0, p, r2, hitQ, hitD2Q, cnt);
+                        if (self) block<SearchTag, true, 4, true>(X, Y, Z, S, a, b, k0, p, r2, hitQ, hitD2Q, cnt);
+                        else block<SearchTag, true, 4, false>(X, Y, Z, S, a, b, k0, p, r2, hitQ, hitD2Q, cnt);
                         break;
                     case 3:
-                        if (self) block<true, 3, true>(X, Y, Z, S, a, b, k0, p, r2, hitQ, hitD2Q, cnt);
-                        else block<true, 3, false>(X, Y, Z, S, a, b, k0, p, r2, hitQ, hitD2Q, cnt);
+                        if (self) block<SearchTag, true, 3, true>(X, Y, Z, S, a, b, k0, p, r2, hitQ, hitD2Q, cnt);
+                        else block<SearchTag, true, 3, false>(X, Y, Z, S, a, b, k0, p, r2, hitQ, hitD2Q, cnt);
                         break;
                     case 2:
-                        if (self) block<true, 2, true>(X, Y, Z, S, a, b, k0, p, r2, hitQ, hitD2Q, cnt);
-                        else block<true, 2, false>(X, Y, Z, S, a, b, k0, p, r2, hitQ, hitD2Q, cnt);
+                        if (self) block<SearchTag, true, 2, true>(X, Y, Z, S, a, b, k0, p, r2, hitQ, hitD2Q, cnt);
+                        else block<SearchTag, true, 2, false>(X, Y, Z, S, a, b, k0, p, r2, hitQ, hitD2Q, cnt);
                         break;
                     default:
-                        if (self) block<true, 1, true>(X, Y, Z, S, a, b, k0, p, r2, hitQ, hitD2Q, cnt);
-                        else block<true, 1, false>(X, Y, Z, S, a, b, k0, p, r2, hitQ, hitD2Q, cnt);
+                        if (self) block<SearchTag, true, 1, true>(X, Y, Z, S, a, b, k0, p, r2, hitQ, hitD2Q, cnt);
+                        else block<SearchTag, true, 1, false>(X, Y, Z, S, a, b, k0, p, r2, hitQ, hitD2Q, cnt);
                 }
             }
             for (int q = 0; q < nq; ++q) {
@@ -263,7 +263,8 @@ std::uint32_t BoundaryCandidates(const float* X, const float* Y, const float* Z,
         const std::uint32_t b = AdvanceTo<true>(X, hi[row] > a ? hi[row] : a, R.end, p.x + w);
         lo[row] = a;
         hi[row] = b;
-        block<false, 1, false>(X, Y, Z, S, a, b, ~0u, &p, r2, outs, nullptr, &cnt);
+        // 4 lanes on every target: a boundary row's x-window holds a few candidates.
+        block<hn::CappedTag<float, 4>, false, 1, false>(X, Y, Z, S, a, b, ~0u, &p, r2, outs, nullptr, &cnt);
     }
     return cnt;
 }
