@@ -16,7 +16,7 @@ option(MN_SANITIZE_ADDRESS "Build with AddressSanitizer and UBSan" OFF)
 option(MN_SANITIZE_THREAD "Build with ThreadSanitizer" OFF)
 option(MN_TRACE "Compile trace zones in (off: they compile to nothing)" ON)
 option(MN_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
-option(MN_SCALAR "Portable scalar loops instead of the SSE2 ones (tests the fallback paths)" OFF)
+option(MN_SCALAR "SPH module: its SIMD loops on Highway's portable EMU128 target only (tests that path)" OFF)
 option(MN_BUILD_TESTS "Build the doctest suite" ON)
 option(MN_BUILD_SANDBOX "Build the sandbox app and benchmarks" ON)
 
@@ -29,6 +29,8 @@ include(cmake/MinnaertOptions.cmake)
 find_package(TBB REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)
+# Google Highway (libhwy-dev): the SPH hot loops' SIMD layer, dispatched at run time.
+find_package(hwy CONFIG REQUIRED)
 
 add_subdirectory(engine)
 
