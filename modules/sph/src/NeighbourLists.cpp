@@ -72,54 +72,17 @@ void buildBoundaryNeighbours(JobSystem& jobs, const NeighbourGrid& boundaryGrid,
     const float* Z = boundaryGrid.sortedZ();
     if (out.stride == 0) out.stride = 48;
     out.counts.resize(n);
-    const CellCoord dims = boundaryGrid.dims();
     // Most fluid particles are far from every wall: their cell's stencil is empty.
     const std::uint8_t* near = boundaryGrid.stencilOccupied().data();
     for (;;) {
         out.indices.resize(n * out.stride);
         const std::uint32_t stride = out.stride;
         std::vector<std::uint32_t> maxCount;
+        const BoundaryChunkArgs args{&boundaryGrid, X, Y, Z, S, near, localQueries.data(), r2, r2Wide, slack, w,
+                                     stride, out.indices.data(), out.counts.data()};
         const std::uint32_t needed = parallelReduce(
             jobs, "sph.neighbours.boundary", n, 1024, std::uint32_t(0), maxCount,
-            [&](IndexRange r) {
-                std::uint32_t localMax = 0;
-                Row rows[9];
-                std::uint32_t lo[9], hi[9];
-                std::vector<std::uint32_t> hit;
-                // Consecutive queries (fluid rows, reordered by cell, by x inside a cell)
-                // mostly share a boundary cell and come in ascending x: reuse its stencil
-                // rows, and walk each row's x-window (p.x - w, p.x + w) forward from the
-                // last query's, as the fluid lists do; a new cell or a step back in x
-                // starts the windows again.
-                CellCoord lastCell{-2, -2, -2};
-                float lastX = 0;
-                int nrows = 0;
-                for (std::size_t i = r.begin; i < r.end; ++i) {
-                    const Vec3f p = localQueries[i];
-                    const CellCoord c = boundaryGrid.cellOf(p);
-                    std::uint32_t cnt = 0;
-                    const bool inGrid = boundaryGrid.inside(c);
-                    if (boundaryGrid.pointCount() > 0 && c.x >= -1 && c.y >= -1 && c.z >= -1 &&
-                        c.x <= dims.x && c.y <= dims.y && c.z <= dims.z && (!inGrid || near[boundaryGrid.cellIndex(c)])) {
-                        const bool newCell = !(c == lastCell);
-                        if (newCell) {
-                            nrows = stencilRows(boundaryGrid, c, rows);
-                            lastCell = c;
-                            std::size_t total = 0;
-                            for (int row = 0; row < nrows; ++row) total += rows[row].end - rows[row].begin;
-                            if (hit.size() < total + kSearchSpare) hit.resize(total + kSearchSpare);
-                        }
-                        if (newCell || p.x < lastX)
-                            for (int row = 0; row < nrows; ++row) lo[row] = hi[row] = rows[row].begin;
-                        lastX = p.x;
-                        cnt = boundaryCandidates(X, Y, Z, S, rows, nrows, lo, hi, p, w, slack, r2, r2Wide, hit.data());
-                        std::copy_n(hit.data(), std::min(cnt, stride), out.indices.data() + i * stride);
-                    }
-                    out.counts[i] = std::min(cnt, stride);
-                    localMax = std::max(localMax, cnt);
-                }
-                return localMax;
-            },
+            [&](IndexRange r) { return boundaryChunk(args, r); },
             [](std::uint32_t a, std::uint32_t b) { return std::max(a, b); });
         if (needed <= stride) break;
         out.stride = needed + needed / 4 + 4;

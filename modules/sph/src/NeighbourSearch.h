@@ -48,13 +48,23 @@ inline constexpr std::uint32_t kSearchSpare = 64;
 // the fluid lists of occupied cells [r.begin, r.end), returning the largest count found
 // (stores at most `stride`).
 std::uint32_t fluidChunk(const FluidChunkArgs& a, IndexRange r);
-// The boundary candidates of one query p: for each of the `nrows` stencil rows not
-// pruned (rowGap2 >= r2Wide), walks the row's x-window [lo, hi) forward to
-// (p.x - w, p.x + w) and appends to `out` the point index of every candidate with
-// |x_k - p|^2 < r2 (ascending); returns the count. `out` needs kSearchSpare spare entries.
-std::uint32_t boundaryCandidates(const float* X, const float* Y, const float* Z, const std::uint32_t* S,
-                                 const Row* rows, int nrows, std::uint32_t* lo, std::uint32_t* hi, Vec3f p, float w,
-                                 float slack, float r2, float r2Wide, std::uint32_t* out);
+// What one chunk of boundary queries needs from buildBoundaryNeighbours.
+struct BoundaryChunkArgs {
+    const NeighbourGrid* grid;  // the boundary points, binned
+    const float *X, *Y, *Z;     // sorted coordinates (padded)
+    const std::uint32_t* S;     // sorted position -> point index
+    const std::uint8_t* near;   // grid.stencilOccupied()
+    const Vec3f* queries;
+    float r2, r2Wide, slack, w;
+    std::uint32_t stride;
+    std::uint32_t* indices;     // out: [i * stride, ...)
+    std::uint32_t* counts;
+};
+// The boundary lists of queries [r.begin, r.end): for each query, the stencil rows of its
+// cell not pruned (rowGap2 >= r2Wide), each row's x-window walked forward to
+// (p.x - w, p.x + w), every candidate with |x_k - p|^2 < r2 (ascending); returns the
+// largest count found (stores at most `stride`).
+std::uint32_t boundaryChunk(const BoundaryChunkArgs& a, IndexRange r);
 // The Highway target (HWY_TARGET bit) the two above dispatch to now.
 std::int64_t searchTarget();
 

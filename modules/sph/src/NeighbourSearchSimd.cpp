@@ -250,23 +250,60 @@ std::uint32_t FluidChunk(const FluidChunkArgs& A, IndexRange r) {
     return localMax;
 }
 
-std::uint32_t BoundaryCandidates(const float* X, const float* Y, const float* Z, const std::uint32_t* S,
-                                 const Row* rows, int nrows, std::uint32_t* lo, std::uint32_t* hi, Vec3f p, float w,
-                                 float slack, float r2, float r2Wide, std::uint32_t* out) {
-    std::uint32_t cnt = 0;
-    std::uint32_t* outs[1] = {out};
-    for (int row = 0; row < nrows; ++row) {
-        const Row& R = rows[row];
-        if (rowGap2(R, p, slack) >= r2Wide) continue;
-        // (A skipped row's window stays behind: walking on from there is still right.)
-        const std::uint32_t a = AdvanceTo<false>(X, lo[row], R.end, p.x - w);
-        const std::uint32_t b = AdvanceTo<true>(X, hi[row] > a ? hi[row] : a, R.end, p.x + w);
-        lo[row] = a;
-        hi[row] = b;
-        // 4 lanes on every target: a boundary row's x-window holds a few candidates.
-        block<hn::CappedTag<float, 4>, false, 1, false>(X, Y, Z, S, a, b, ~0u, &p, r2, outs, nullptr, &cnt);
+std::uint32_t BoundaryChunk(const BoundaryChunkArgs& A, IndexRange r) {
+    const NeighbourGrid& g = *A.grid;
+    const float *X = A.X, *Y = A.Y, *Z = A.Z;
+    const std::uint32_t* S = A.S;
+    const float r2 = A.r2, r2Wide = A.r2Wide, slack = A.slack, w = A.w;
+    const std::uint32_t stride = A.stride;
+    const CellCoord dims = g.dims();
+    std::uint32_t localMax = 0;
+    Row rows[9];
+    std::uint32_t lo[9], hi[9];
+    std::vector<std::uint32_t> hit;
+    // Consecutive queries (fluid rows, reordered by cell, by x inside a cell) mostly share
+    // a boundary cell and come in ascending x: reuse its stencil rows, and walk each row's
+    // x-window (p.x - w, p.x + w) forward from the last query's, as the fluid lists do; a
+    // new cell or a step back in x starts the windows again.
+    CellCoord lastCell{-2, -2, -2};
+    float lastX = 0;
+    int nrows = 0;
+    for (std::size_t i = r.begin; i < r.end; ++i) {
+        const Vec3f p = A.queries[i];
+        const CellCoord c = g.cellOf(p);
+        std::uint32_t cnt = 0;
+        const bool inGrid = g.inside(c);
+        if (g.pointCount() > 0 && c.x >= -1 && c.y >= -1 && c.z >= -1 && c.x <= dims.x && c.y <= dims.y &&
+            c.z <= dims.z && (!inGrid || A.near[g.cellIndex(c)])) {
+            const bool newCell = !(c == lastCell);
+            if (newCell) {
+                nrows = stencilRows(g, c, rows);
+                lastCell = c;
+                std::size_t total = 0;
+                for (int row = 0; row < nrows; ++row) total += rows[row].end - rows[row].begin;
+                if (hit.size() < total + kSearchSpare) hit.resize(total + kSearchSpare);
+            }
+            if (newCell || p.x < lastX)
+                for (int row = 0; row < nrows; ++row) lo[row] = hi[row] = rows[row].begin;
+            lastX = p.x;
+            std::uint32_t* outs[1] = {hit.data()};
+            for (int row = 0; row < nrows; ++row) {
+                const Row& R = rows[row];
+                if (rowGap2(R, p, slack) >= r2Wide) continue;
+                // (A skipped row's window stays behind: walking on from there is still right.)
+                const std::uint32_t a = AdvanceTo<false>(X, lo[row], R.end, p.x - w);
+                const std::uint32_t b = AdvanceTo<true>(X, hi[row] > a ? hi[row] : a, R.end, p.x + w);
+                lo[row] = a;
+                hi[row] = b;
+                // 4 lanes on every target: a boundary row's x-window holds a few candidates.
+                block<hn::CappedTag<float, 4>, false, 1, false>(X, Y, Z, S, a, b, ~0u, &p, r2, outs, nullptr, &cnt);
+            }
+            std::copy_n(hit.data(), std::min(cnt, stride), A.indices + i * stride);
+        }
+        A.counts[i] = std::min(cnt, stride);
+        localMax = std::max(localMax, cnt);
     }
-    return cnt;
+    return localMax;
 }
 
 std::int64_t SearchTarget() { return HWY_TARGET; }
@@ -279,17 +316,15 @@ HWY_AFTER_NAMESPACE();
 namespace mn::sph {
 
 HWY_EXPORT(FluidChunk);
-HWY_EXPORT(BoundaryCandidates);
+HWY_EXPORT(BoundaryChunk);
 HWY_EXPORT(SearchTarget);
 
 std::int64_t searchTarget() { return HWY_DYNAMIC_DISPATCH(SearchTarget)(); }
 
 std::uint32_t fluidChunk(const FluidChunkArgs& a, IndexRange r) { return HWY_DYNAMIC_DISPATCH(FluidChunk)(a, r); }
 
-std::uint32_t boundaryCandidates(const float* X, const float* Y, const float* Z, const std::uint32_t* S,
-                                 const Row* rows, int nrows, std::uint32_t* lo, std::uint32_t* hi, Vec3f p, float w,
-                                 float slack, float r2, float r2Wide, std::uint32_t* out) {
-    return HWY_DYNAMIC_DISPATCH(BoundaryCandidates)(X, Y, Z, S, rows, nrows, lo, hi, p, w, slack, r2, r2Wide, out);
+std::uint32_t boundaryChunk(const BoundaryChunkArgs& a, IndexRange r) {
+    return HWY_DYNAMIC_DISPATCH(BoundaryChunk)(a, r);
 }
 
 }  // namespace mn::sph
