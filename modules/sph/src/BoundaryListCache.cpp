@@ -24,7 +24,7 @@ void BoundaryListCache::setUp(JobSystem& jobs, const NeighbourGrid& grid, std::s
 }
 
 void BoundaryListCache::build(JobSystem& jobs, const NeighbourGrid& grid, std::span<const Vec3f> samples,
-                              std::span<const Vec3f> queries, std::span<const Entity> rows, float radius, float skin,
+                              std::span<const Vec3f> queries, const Table& rows, float radius, float skin,
                               NeighbourLists& out) {
     if (gridKey_ != &grid || samplesKey_ != samples.data() || sampleCount_ != samples.size() || radius != radius_ ||
         skin != skin_ || grid.pointCount() != samples.size())
@@ -43,7 +43,7 @@ void BoundaryListCache::build(JobSystem& jobs, const NeighbourGrid& grid, std::s
     flag_.resize(n);
     jobs.parallelFor("sph.neighbours.boundary.stale", n, 2048, [&](IndexRange r, unsigned) {
         for (std::size_t i = r.begin; i < r.end; ++i)
-            flag_[i] = !(entity_[i] == rows[i]) || lengthSquared(queries[i] - anchor_[i]) > keep2;
+            flag_[i] = !(entity_[i] == rows.entityAt(i)) || lengthSquared(queries[i] - anchor_[i]) > keep2;
     });
     stale_.clear();
     for (std::size_t i = 0; i < n; ++i)
@@ -71,7 +71,7 @@ void BoundaryListCache::build(JobSystem& jobs, const NeighbourGrid& grid, std::s
                 for (std::size_t t = 0; t < list.size(); ++t) c[t] = rank_[list[t]];
                 std::sort(c, c + list.size());
                 count_[i] = std::uint32_t(list.size());
-                entity_[i] = rows[i];
+                entity_[i] = rows.entityAt(i);
                 anchor_[i] = queries[i];
             }
         });

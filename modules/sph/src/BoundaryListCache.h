@@ -28,11 +28,11 @@ namespace mn::sph {
 class BoundaryListCache {
 public:
     // `grid` bins `samples` (the boundary's local positions, in that order) with cell size
-    // `radius`, as Container::boundaryGrid does; `queries` and `rows` are the fluid rows'
-    // local positions and entities. `skin` > 0 [m].
+    // `radius`, as Container::boundaryGrid does; `queries` are the local positions of the
+    // rows of `rows` (the particle table, whose entities say which rows kept their
+    // particle). `skin` > 0 [m].
     void build(JobSystem& jobs, const NeighbourGrid& grid, std::span<const Vec3f> samples,
-               std::span<const Vec3f> queries, std::span<const Entity> rows, float radius, float skin,
-               NeighbourLists& out);
+               std::span<const Vec3f> queries, const Table& rows, float radius, float skin, NeighbourLists& out);
 
     // Rows whose candidates were searched again in the last build (for tests).
     std::size_t lastSearched() const { return lastSearched_; }

@@ -395,18 +395,14 @@ void Simulation::stageGrid(JobSystem& jobs) {
         throw SimulationError(s.str());
     }
     localScratch_.resize(P.count);
-    rowScratch_.resize(P.count);
     const RigidTransform& T = container_.transform();
     jobs.parallelFor("sph.grid.toLocal", P.count, 8192, [&](IndexRange r, unsigned) {
-        for (std::size_t i = r.begin; i < r.end; ++i) {
-            localScratch_[i] = T.applyInverse(P.position[i]);
-            rowScratch_[i] = table_->entityAt(i);
-        }
+        for (std::size_t i = r.begin; i < r.end; ++i) localScratch_[i] = T.applyInverse(P.position[i]);
     });
     // The same lists as buildBoundaryNeighbours' fresh search (BoundaryListCache.h), with
     // candidates kept per row while it moves less than h / 8 (the fastest skin measured).
     if (!boundaryCache_) boundaryCache_ = std::make_unique<BoundaryListCache>();
-    boundaryCache_->build(jobs, container_.boundaryGrid(), container_.boundary().local, localScratch_, rowScratch_,
+    boundaryCache_->build(jobs, container_.boundaryGrid(), container_.boundary().local, localScratch_, *table_,
                           kernels_.supportRadius, 0.125f * kernels_.supportRadius, boundaryNb_);
 }
 

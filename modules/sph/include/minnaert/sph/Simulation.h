@@ -167,7 +167,6 @@ private:
     PointGridView* published_ = nullptr;  // publishGrid
     NeighbourLists fluidNb_, boundaryNb_;
     std::vector<Vec3f> localScratch_;
-    std::vector<Entity> rowScratch_;
     std::unique_ptr<BoundaryListCache> boundaryCache_;  // the walls' lists between steps
     std::unique_ptr<PressureSolver> solver_;
     std::vector<std::unique_ptr<Force>> forces_;
